@@ -1,0 +1,1 @@
+//! Exact algebra (being written).

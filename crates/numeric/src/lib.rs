@@ -1,0 +1,1 @@
+//! Numerics for linear systems (placeholder, filled by issue 3).

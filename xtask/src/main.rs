@@ -1,0 +1,2 @@
+//! `cargo xtask`: the users' entry point.
+fn main() {}
