@@ -1,0 +1,345 @@
+//! Parsing expressions such as `mu*alpha*phi1 + (j*s^2 + (mu/v + zeta1)*s + eps1)*phi2`.
+//!
+//! Grammar (usual precedence; `^` binds tighter than unary minus, so
+//! `-x^2 = -(x^2)`; products and quotients associate to the left):
+//!
+//! ```text
+//! sum     = product (("+" | "-") product)*
+//! product = unary (("*" | "/") unary)*
+//! unary   = ("-" | "+") unary | power
+//! power   = atom ("^" integer | "^" "(" ["-"] integer ")" | "^" "-" integer)?
+//! atom    = number | identifier | "(" sum ")"
+//! ```
+//!
+//! Numbers are decimal literals (`16.7`, `3.0e6`) read exactly. The result is
+//! a [`RatFunc`]; use [`parse_poly`] when a polynomial is required.
+
+use crate::poly::Poly;
+use crate::ratfunc::RatFunc;
+use crate::rational::Rational;
+use crate::var::Var;
+use std::fmt;
+
+/// A parse failure: where (1-based character column) and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseError {
+    /// 1-based column of the offending character (one past the end for "unexpected end").
+    pub column: usize,
+    /// What was wrong.
+    pub reason: String,
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "column {}: {}", self.column, self.reason)
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Token {
+    Number(Rational),
+    Ident(String),
+    Op(char),
+    End,
+}
+
+struct Lexer {
+    tokens: Vec<(Token, usize)>,
+}
+
+fn lex(text: &str) -> Result<Lexer, ParseError> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut tokens = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        let column = i + 1;
+        if c.is_whitespace() {
+            i += 1;
+        } else if c.is_ascii_digit()
+            || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
+        {
+            let start = i;
+            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
+                i += 1;
+            }
+            if i < chars.len() && (chars[i] == 'e' || chars[i] == 'E') {
+                let mut j = i + 1;
+                if j < chars.len() && (chars[j] == '+' || chars[j] == '-') {
+                    j += 1;
+                }
+                if j < chars.len() && chars[j].is_ascii_digit() {
+                    i = j;
+                    while i < chars.len() && chars[i].is_ascii_digit() {
+                        i += 1;
+                    }
+                }
+            }
+            let literal: String = chars[start..i].iter().collect();
+            let value = Rational::from_decimal_str(&literal.replace("e+", "e").replace("E+", "e"))
+                .ok_or_else(|| ParseError {
+                    column,
+                    reason: format!("malformed number `{literal}`"),
+                })?;
+            tokens.push((Token::Number(value), column));
+        } else if c.is_ascii_alphabetic() || c == '_' {
+            let start = i;
+            while i < chars.len() && (chars[i].is_ascii_alphanumeric() || chars[i] == '_') {
+                i += 1;
+            }
+            tokens.push((Token::Ident(chars[start..i].iter().collect()), column));
+        } else if "+-*/^()".contains(c) {
+            tokens.push((Token::Op(c), column));
+            i += 1;
+        } else {
+            return Err(ParseError {
+                column,
+                reason: format!("unexpected character `{c}`"),
+            });
+        }
+    }
+    tokens.push((Token::End, chars.len() + 1));
+    Ok(Lexer { tokens })
+}
+
+struct Parser {
+    tokens: Vec<(Token, usize)>,
+    at: usize,
+}
+
+impl Parser {
+    fn peek(&self) -> &Token {
+        &self.tokens[self.at].0
+    }
+    fn column(&self) -> usize {
+        self.tokens[self.at].1
+    }
+    fn advance(&mut self) -> Token {
+        let t = self.tokens[self.at].0.clone();
+        if self.at + 1 < self.tokens.len() {
+            self.at += 1;
+        }
+        t
+    }
+    fn error(&self, reason: impl Into<String>) -> ParseError {
+        ParseError {
+            column: self.column(),
+            reason: reason.into(),
+        }
+    }
+    fn describe(t: &Token) -> String {
+        match t {
+            Token::Number(n) => format!("number `{n}`"),
+            Token::Ident(s) => format!("name `{s}`"),
+            Token::Op(c) => format!("`{c}`"),
+            Token::End => "end of input".into(),
+        }
+    }
+
+    fn sum(&mut self) -> Result<RatFunc, ParseError> {
+        let mut acc = self.product()?;
+        while let Token::Op(c @ ('+' | '-')) = *self.peek() {
+            self.advance();
+            let rhs = self.product()?;
+            acc = if c == '+' { &acc + &rhs } else { &acc - &rhs };
+        }
+        Ok(acc)
+    }
+
+    fn product(&mut self) -> Result<RatFunc, ParseError> {
+        let mut acc = self.unary()?;
+        while let Token::Op(c @ ('*' | '/')) = *self.peek() {
+            let column = self.column();
+            self.advance();
+            let rhs = self.unary()?;
+            acc = if c == '*' {
+                &acc * &rhs
+            } else {
+                acc.checked_div(&rhs).map_err(|_| ParseError {
+                    column,
+                    reason: "division by zero".into(),
+                })?
+            };
+        }
+        Ok(acc)
+    }
+
+    fn unary(&mut self) -> Result<RatFunc, ParseError> {
+        match self.peek() {
+            Token::Op('-') => {
+                self.advance();
+                Ok(-&self.unary()?)
+            }
+            Token::Op('+') => {
+                self.advance();
+                self.unary()
+            }
+            _ => self.power(),
+        }
+    }
+
+    fn integer_exponent(&mut self) -> Result<i32, ParseError> {
+        let negative = if *self.peek() == Token::Op('-') {
+            self.advance();
+            true
+        } else {
+            false
+        };
+        let column = self.column();
+        match self.advance() {
+            Token::Number(n) if n.is_integer() => {
+                let value = n.to_f64();
+                if value.abs() > 1000.0 {
+                    return Err(ParseError {
+                        column,
+                        reason: "exponent too large (at most 1000)".into(),
+                    });
+                }
+                Ok(if negative {
+                    -(value as i32)
+                } else {
+                    value as i32
+                })
+            }
+            other => Err(ParseError {
+                column,
+                reason: format!(
+                    "expected an integer exponent, found {}",
+                    Parser::describe(&other)
+                ),
+            }),
+        }
+    }
+
+    fn power(&mut self) -> Result<RatFunc, ParseError> {
+        let base = self.atom()?;
+        if *self.peek() != Token::Op('^') {
+            return Ok(base);
+        }
+        let column = self.column();
+        self.advance();
+        let exponent = if *self.peek() == Token::Op('(') {
+            self.advance();
+            let e = self.integer_exponent()?;
+            self.expect(')')?;
+            e
+        } else {
+            self.integer_exponent()?
+        };
+        base.pow(exponent).map_err(|_| ParseError {
+            column,
+            reason: "negative power of zero".into(),
+        })
+    }
+
+    fn expect(&mut self, c: char) -> Result<(), ParseError> {
+        if *self.peek() == Token::Op(c) {
+            self.advance();
+            Ok(())
+        } else {
+            Err(self.error(format!(
+                "expected `{c}`, found {}",
+                Parser::describe(self.peek())
+            )))
+        }
+    }
+
+    fn atom(&mut self) -> Result<RatFunc, ParseError> {
+        let column = self.column();
+        match self.advance() {
+            Token::Number(n) => Ok(RatFunc::constant(n)),
+            Token::Ident(name) => {
+                let v = Var::try_new(&name).ok_or_else(|| ParseError {
+                    column,
+                    reason: format!("invalid name `{name}`"),
+                })?;
+                Ok(RatFunc::from_poly(Poly::var(v)))
+            }
+            Token::Op('(') => {
+                if *self.peek() == Token::Op(')') {
+                    return Err(self.error("empty parentheses"));
+                }
+                let inner = self.sum()?;
+                self.expect(')')?;
+                Ok(inner)
+            }
+            other => Err(ParseError {
+                column,
+                reason: format!(
+                    "expected a number, a name or `(`, found {}",
+                    Parser::describe(&other)
+                ),
+            }),
+        }
+    }
+}
+
+/// Parses an expression into a rational function.
+pub fn parse(text: &str) -> Result<RatFunc, ParseError> {
+    let lexer = lex(text)?;
+    let mut parser = Parser {
+        tokens: lexer.tokens,
+        at: 0,
+    };
+    if *parser.peek() == Token::End {
+        return Err(parser.error("empty expression"));
+    }
+    let value = parser.sum()?;
+    match parser.peek() {
+        Token::End => Ok(value),
+        Token::Op(')') => Err(parser.error("unmatched `)`")),
+        other => Err(parser.error(format!(
+            "expected an operator, found {} (write products with `*`)",
+            Parser::describe(other)
+        ))),
+    }
+}
+
+/// Parses an expression that must be a polynomial.
+pub fn parse_poly(text: &str) -> Result<Poly, ParseError> {
+    let r = parse(text)?;
+    r.as_poly().cloned().ok_or_else(|| ParseError {
+        column: 1,
+        reason: format!("`{text}` is a rational function, not a polynomial"),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn precedence_and_associativity() {
+        assert_eq!(parse_poly("-x^2").unwrap(), -&Poly::symbol("x").pow(2));
+        assert_eq!(parse_poly("2*3^2").unwrap(), Poly::int(18));
+        assert_eq!(parse_poly("8/4/2").unwrap(), Poly::int(1));
+        assert_eq!(parse_poly("1 - 2 - 3").unwrap(), Poly::int(-4));
+        assert_eq!(parse("x^-1").unwrap(), parse("1/x").unwrap());
+    }
+
+    #[test]
+    fn errors_name_position_and_reason() {
+        let e = parse("mu*alpha +").unwrap_err();
+        assert_eq!(e.column, 11);
+        assert!(e.reason.contains("end of input"), "{e}");
+        let e = parse("mu alpha").unwrap_err();
+        assert_eq!(e.column, 4);
+        assert!(e.reason.contains("operator"), "{e}");
+        let e = parse("(a + b").unwrap_err();
+        assert!(e.reason.contains("expected `)`"), "{e}");
+        let e = parse("a $ b").unwrap_err();
+        assert_eq!(
+            (e.column, e.reason.as_str()),
+            (3, "unexpected character `$`")
+        );
+        let e = parse("x/(y - y)").unwrap_err();
+        assert_eq!(e.reason, "division by zero");
+        let e = parse("x^1.5").unwrap_err();
+        assert!(e.reason.contains("integer exponent"), "{e}");
+        assert!(parse("").is_err());
+        assert!(parse("a)").unwrap_err().reason.contains("unmatched"));
+        assert!(parse_poly("1/x").is_err());
+    }
+}

@@ -1,0 +1,241 @@
+//! Printing: plain text (read back by [`crate::parse`]) and LaTeX.
+//!
+//! Terms are printed in an order that depends only on the variable names
+//! (total degree first, then names), never on the order variables were first
+//! used, so the same polynomial prints identically in every run.
+
+use crate::poly::Poly;
+use crate::ratfunc::RatFunc;
+use crate::rational::Rational;
+use crate::var::Var;
+use std::collections::BTreeMap;
+
+/// Plain-text form of a polynomial, e.g. `j*s^4 + mu*w*s^3 - 2*mu_p`.
+pub fn poly_to_text(p: &Poly) -> String {
+    if p.is_zero() {
+        return "0".into();
+    }
+    let mut out = String::new();
+    for (i, (factors, c)) in p.terms_for_display().into_iter().enumerate() {
+        let negative = c.signum() < 0;
+        match (i, negative) {
+            (0, true) => out.push('-'),
+            (0, false) => {}
+            (_, true) => out.push_str(" - "),
+            (_, false) => out.push_str(" + "),
+        }
+        let magnitude = c.abs();
+        let mut parts: Vec<String> = Vec::new();
+        if !magnitude.is_one() || factors.is_empty() {
+            parts.push(magnitude.to_string());
+        }
+        for (v, e) in factors {
+            parts.push(if e == 1 {
+                v.name().to_owned()
+            } else {
+                format!("{}^{e}", v.name())
+            });
+        }
+        out.push_str(&parts.join("*"));
+    }
+    out
+}
+
+fn needs_parens(p: &Poly) -> bool {
+    p.len() > 1
+        || p.terms()
+            .first()
+            .is_some_and(|t| t.1.signum() < 0 || !t.1.is_integer())
+}
+
+/// Plain-text form of a rational function, e.g. `(mu*eps1 + mu_p)/(j + 1)`.
+pub fn ratfunc_to_text(r: &RatFunc) -> String {
+    if let Some(p) = r.as_poly() {
+        return poly_to_text(p);
+    }
+    let wrap = |p: &Poly| {
+        if needs_parens(p) {
+            format!("({})", poly_to_text(p))
+        } else {
+            poly_to_text(p)
+        }
+    };
+    format!("{}/{}", wrap(r.numer()), wrap(r.denom()))
+}
+
+/// How variable names are written in LaTeX.
+///
+/// Explicit entries win; other names follow a rule: a Greek letter's name
+/// becomes the letter (`alpha` → `\alpha`, `eps` → `\varepsilon`), trailing
+/// digits become a subscript (`eps1` → `\varepsilon_{1}`), and the suffixes
+/// `_p` (prime), `b` (bar), `bb` (double bar), `s` (star, after digits) and
+/// `bar` decorate the symbol (`mu_p` → `\mu'`, `eps2bb` → `\bar{\bar{\varepsilon}}_{2}`).
+#[derive(Clone, Debug, Default)]
+pub struct SymbolTable {
+    entries: BTreeMap<String, String>,
+}
+
+const GREEK: &[(&str, &str)] = &[
+    ("alpha", "\\alpha"),
+    ("beta", "\\beta"),
+    ("gamma", "\\gamma"),
+    ("delta", "\\delta"),
+    ("eps", "\\varepsilon"),
+    ("epsilon", "\\varepsilon"),
+    ("zeta", "\\zeta"),
+    ("eta", "\\eta"),
+    ("theta", "\\theta"),
+    ("lambda", "\\lambda"),
+    ("mu", "\\mu"),
+    ("nu", "\\nu"),
+    ("xi", "\\xi"),
+    ("pi", "\\pi"),
+    ("rho", "\\rho"),
+    ("sigma", "\\sigma"),
+    ("tau", "\\tau"),
+    ("phi", "\\phi"),
+    ("chi", "\\chi"),
+    ("psi", "\\psi"),
+    ("omega", "\\omega"),
+    ("Omega", "\\Omega"),
+    ("Phi", "\\Phi"),
+    ("Delta", "\\Delta"),
+];
+
+impl SymbolTable {
+    /// A table with no explicit entries (the naming rule only).
+    pub fn new() -> SymbolTable {
+        SymbolTable::default()
+    }
+
+    /// Adds an explicit entry.
+    pub fn insert(&mut self, name: &str, latex: &str) -> &mut SymbolTable {
+        self.entries.insert(name.to_owned(), latex.to_owned());
+        self
+    }
+
+    /// The LaTeX for `name`.
+    pub fn latex(&self, name: &str) -> String {
+        if let Some(l) = self.entries.get(name) {
+            return l.clone();
+        }
+        let (stem, prime) = match name.strip_suffix("_p") {
+            Some(s) => (s, true),
+            None => (name, false),
+        };
+        let split = stem.find(|c: char| c.is_ascii_digit());
+        let (base, digits, decoration) = match split {
+            Some(i) => {
+                let rest = &stem[i..];
+                let d_end = rest
+                    .find(|c: char| !c.is_ascii_digit())
+                    .unwrap_or(rest.len());
+                (&stem[..i], &rest[..d_end], &rest[d_end..])
+            }
+            None => match stem.strip_suffix("bar") {
+                Some(b) if !b.is_empty() => (b, "", "b"),
+                _ => (stem, "", ""),
+            },
+        };
+        let letter = GREEK
+            .iter()
+            .find(|(n, _)| *n == base)
+            .map(|(_, l)| (*l).to_owned())
+            .unwrap_or_else(|| {
+                if base.chars().count() == 1 {
+                    base.to_owned()
+                } else {
+                    format!("\\mathrm{{{}}}", base.replace('_', "\\_"))
+                }
+            });
+        let mut symbol = match decoration {
+            "b" => format!("\\bar{{{letter}}}"),
+            "bb" => format!("\\bar{{\\bar{{{letter}}}}}"),
+            _ => letter,
+        };
+        if prime {
+            symbol.push('\'');
+        }
+        if !digits.is_empty() {
+            symbol = format!("{symbol}_{{{digits}}}");
+        }
+        if decoration == "s" {
+            symbol = format!("{symbol}^{{*}}");
+        }
+        symbol
+    }
+
+    fn var(&self, v: Var) -> String {
+        self.latex(v.name())
+    }
+
+    /// LaTeX for a polynomial.
+    pub fn poly(&self, p: &Poly) -> String {
+        if p.is_zero() {
+            return "0".into();
+        }
+        let mut out = String::new();
+        for (i, (factors, c)) in p.terms_for_display().into_iter().enumerate() {
+            let negative = c.signum() < 0;
+            match (i, negative) {
+                (0, true) => out.push('-'),
+                (0, false) => {}
+                (_, true) => out.push_str(" - "),
+                (_, false) => out.push_str(" + "),
+            }
+            let magnitude = c.abs();
+            let mut parts: Vec<String> = Vec::new();
+            if !magnitude.is_one() || factors.is_empty() {
+                parts.push(rational_latex(&magnitude));
+            }
+            for (v, e) in factors {
+                let sym = self.var(v);
+                parts.push(if e == 1 {
+                    sym
+                } else {
+                    format!("{{{sym}}}^{{{e}}}")
+                });
+            }
+            out.push_str(&parts.join(" "));
+        }
+        out
+    }
+
+    /// LaTeX for a rational function.
+    pub fn ratfunc(&self, r: &RatFunc) -> String {
+        match r.as_poly() {
+            Some(p) => self.poly(p),
+            None => format!(
+                "\\frac{{{}}}{{{}}}",
+                self.poly(r.numer()),
+                self.poly(r.denom())
+            ),
+        }
+    }
+}
+
+fn rational_latex(c: &Rational) -> String {
+    if c.is_integer() {
+        c.to_string()
+    } else {
+        format!("\\frac{{{}}}{{{}}}", c.numer(), c.denom())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn naming_rule() {
+        let t = SymbolTable::new();
+        assert_eq!(t.latex("mu_p"), "\\mu'");
+        assert_eq!(t.latex("eps2bb"), "\\bar{\\bar{\\varepsilon}}_{2}");
+        assert_eq!(t.latex("eps2b"), "\\bar{\\varepsilon}_{2}");
+        assert_eq!(t.latex("alpha"), "\\alpha");
+        assert_eq!(t.latex("eps1s"), "\\varepsilon_{1}^{*}");
+        assert_eq!(t.latex("mubar"), "\\bar{\\mu}");
+        assert_eq!(t.latex("j"), "j");
+        assert_eq!(t.latex("V0"), "V_{0}");
+    }
+}
