@@ -48,19 +48,25 @@ fn needs_parens(p: &Poly) -> bool {
             .is_some_and(|t| t.1.signum() < 0 || !t.1.is_integer())
 }
 
-/// Plain-text form of a rational function, e.g. `(mu*eps1 + mu_p)/(j + 1)`.
+/// Plain-text form of a rational function, e.g. `2*f*l/(V0^2*m)`.
 pub fn ratfunc_to_text(r: &RatFunc) -> String {
     if let Some(p) = r.as_poly() {
         return poly_to_text(p);
     }
-    let wrap = |p: &Poly| {
-        if needs_parens(p) {
-            format!("({})", poly_to_text(p))
-        } else {
-            poly_to_text(p)
-        }
-    };
-    format!("{}/{}", wrap(r.numer()), wrap(r.denom()))
+    let numerator = if needs_parens(r.numer()) { format!("({})", poly_to_text(r.numer())) } else { poly_to_text(r.numer()) };
+    let factors: Vec<String> = r
+        .denom_factors()
+        .iter()
+        .map(|(f, e)| {
+            let base = if f.len() > 1 { format!("({})", poly_to_text(f)) } else { poly_to_text(f) };
+            if *e == 1 { base } else { format!("{base}^{e}") }
+        })
+        .collect();
+    if factors.len() == 1 && !factors[0].contains('^') {
+        format!("{numerator}/{}", factors[0])
+    } else {
+        format!("{numerator}/({})", factors.join("*"))
+    }
 }
 
 /// How variable names are written in LaTeX.
@@ -203,14 +209,18 @@ impl SymbolTable {
 
     /// LaTeX for a rational function.
     pub fn ratfunc(&self, r: &RatFunc) -> String {
-        match r.as_poly() {
-            Some(p) => self.poly(p),
-            None => format!(
-                "\\frac{{{}}}{{{}}}",
-                self.poly(r.numer()),
-                self.poly(r.denom())
-            ),
+        if let Some(p) = r.as_poly() {
+            return self.poly(p);
         }
+        let factors: Vec<String> = r
+            .denom_factors()
+            .iter()
+            .map(|(f, e)| {
+                let base = if f.len() > 1 { format!("\\left({}\\right)", self.poly(f)) } else { self.poly(f) };
+                if *e == 1 { base } else { format!("{{{base}}}^{{{e}}}") }
+            })
+            .collect();
+        format!("\\frac{{{}}}{{{}}}", self.poly(r.numer()), factors.join(" "))
     }
 }
 

@@ -256,7 +256,7 @@ pub struct Condition {
 #[derive(Clone, Debug, PartialEq)]
 pub enum RouthEvent {
     /// Row `row` had a zero first entry but was not all zero: the entry was
-    /// replaced by the small positive symbol `eps` (the extended table; signs are
+    /// replaced by the small positive symbol `routh_eps` (the extended table; signs are
     /// then read as `eps → 0⁺`).
     ZeroPivot {
         /// Row index (0 = the `sⁿ` row).
@@ -294,7 +294,7 @@ impl RouthArray {
 
 /// The symbol used for a zero pivot in the extended Routh table.
 pub fn routh_epsilon() -> Var {
-    Var::new("eps")
+    Var::new("routh_eps")
 }
 
 fn routh_array(p: &[Poly]) -> Result<RouthArray, AlgebraError> {

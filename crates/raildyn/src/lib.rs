@@ -1,3 +1,15 @@
-//! Rail vehicle dynamics (placeholder, filled by issue 4).
+//! Rail vehicle dynamics: contact geometry, creep, and wheelset and bogie
+//! models derived step by step from the physical assumptions of Wickens (1965);
+//! units, non-dimensional groups and vehicle files.
+//!
+//! The models are derived symbolically with the `algebra` crate
+//! ([`model::wheelset`], [`model::bogie`]); every step is kept in a
+//! [`derivation::Derivation`] so that reports can print it and claims can cite it.
+
+pub mod derivation;
+pub mod model;
 pub mod units;
 pub mod vehicle;
+
+pub use derivation::{Derivation, ModelError, Step};
+pub use model::{Group, Model, bogie, wheelset};

@@ -1,0 +1,354 @@
+//! Eigenvalues, right eigenvectors and mode shapes of real matrices.
+//!
+//! Ordering convention used everywhere: **descending real part, then
+//! descending imaginary part**, so the least stable root comes first and of a
+//! complex-conjugate pair the member with `Im λ > 0` comes first.
+
+use std::cmp::Ordering;
+
+use nalgebra::{DMatrix, DVector, SMatrix, Schur};
+use num_complex::Complex64;
+
+use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
+use crate::francis::{MAX_ORDER, SmallMatrix};
+
+/// The crate's eigenvalue order: descending `Re λ`, then descending `Im λ`.
+pub fn eigenvalue_order(a: &Complex64, b: &Complex64) -> Ordering {
+    b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im))
+}
+
+/// All eigenvalues of a square real matrix, sorted by [`eigenvalue_order`].
+///
+/// Matrices up to 8 × 8 use the crate's stack-allocated balanced
+/// Hessenberg/Francis QR; larger ones (and the rare small case where that
+/// iteration fails) use nalgebra's real Schur decomposition.
+///
+/// # Errors
+/// [`NumericError::DimensionMismatch`] if not square,
+/// [`NumericError::NonFinite`] on NaN/∞ entries,
+/// [`NumericError::EigenSolverFailed`] if no method converges.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
+    let mut values = Vec::with_capacity(a.nrows());
+    eigenvalues_into(a, &mut values)?;
+    values.sort_unstable_by(eigenvalue_order);
+    Ok(values)
+}
+
+/// Eigenvalues of a statically sized matrix without heap allocation (for
+/// `N ≤ 8`), sorted by [`eigenvalue_order`].
+///
+/// # Errors
+/// As [`eigenvalues`].
+pub fn eigenvalues_fixed<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<[Complex64; N]> {
+    ensure_finite(a.iter(), "matrix")?;
+    let mut values = [Complex64::new(0.0, 0.0); N];
+    let solved = N <= MAX_ORDER && SmallMatrix::from_fn(N, |i, j| a[(i, j)]).eigenvalues_into(&mut values);
+    if !solved {
+        let dynamic = DMatrix::from_fn(N, N, |i, j| a[(i, j)]);
+        values.copy_from_slice(&schur_eigenvalues(&dynamic)?);
+    }
+    values.sort_unstable_by(eigenvalue_order);
+    Ok(values)
+}
+
+/// Unsorted eigenvalues into a reusable buffer (cleared first).
+pub(crate) fn eigenvalues_into(a: &DMatrix<f64>, out: &mut Vec<Complex64>) -> Result<()> {
+    let n = a.nrows();
+    ensure_dimension("matrix columns (must be square)", n, a.ncols())?;
+    ensure_finite(a.iter(), "matrix")?;
+    out.clear();
+    if n <= MAX_ORDER {
+        out.resize(n, Complex64::new(0.0, 0.0));
+        if SmallMatrix::from_fn(n, |i, j| a[(i, j)]).eigenvalues_into(out) {
+            return Ok(());
+        }
+        out.clear();
+    }
+    out.extend(schur_eigenvalues(a)?);
+    Ok(())
+}
+
+fn schur_eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
+    let n = a.nrows();
+    let schur = Schur::try_new(a.clone(), f64::EPSILON, 1000 * n.max(1))
+        .ok_or(NumericError::EigenSolverFailed { dimension: n })?;
+    let values: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
+    if values.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        Ok(values)
+    } else {
+        Err(NumericError::EigenSolverFailed { dimension: n })
+    }
+}
+
+/// Largest real part of a set of eigenvalues (`-∞` for an empty set).
+pub fn spectral_abscissa(values: &[Complex64]) -> f64 {
+    values.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// An eigenvalue with its right eigenvector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EigenPair {
+    /// The eigenvalue `λ`.
+    pub value: Complex64,
+    /// Right eigenvector `v` with `A v = λ v`, scaled so that its
+    /// largest-modulus component is exactly `1 + 0i`.
+    pub vector: DVector<Complex64>,
+}
+
+/// All eigenvalues (sorted by [`eigenvalue_order`]) with right eigenvectors
+/// from [`eigenvector`].
+///
+/// For a repeated eigenvalue every copy gets the same vector: this is not a
+/// basis of a multi-dimensional eigenspace.
+pub fn eigenpairs(a: &DMatrix<f64>) -> Result<Vec<EigenPair>> {
+    eigenvalues(a)?
+        .into_iter()
+        .map(|value| Ok(EigenPair { value, vector: eigenvector(a, value)? }))
+        .collect()
+}
+
+/// Right eigenvector of `A` for a (computed) eigenvalue `λ`, by inverse
+/// iteration: factor `A − λI = LU` once with partial pivoting, replacing
+/// pivots below `ε‖A‖₁` by `ε‖A‖₁` (the matrix is singular up to rounding by
+/// construction), then solve `(A − λI) x_{k+1} = x_k` three times from
+/// `x₀ = (1, …, 1)`.
+///
+/// The result is scaled so that its largest-modulus component is exactly
+/// `1` (the first one within a relative `10⁻⁹` of the maximum, so the choice
+/// is stable under rounding): the other components are then amplitude
+/// ratios and phases relative to the dominant coordinate.
+///
+/// # Errors
+/// [`NumericError::InvalidArgument`] if the residual `‖Av − λv‖∞` exceeds
+/// `√ε ‖A‖₁`, i.e. `λ` is not an eigenvalue of `A` to reasonable accuracy;
+/// dimension and finiteness errors as for [`eigenvalues`].
+pub fn eigenvector(a: &DMatrix<f64>, eigenvalue: Complex64) -> Result<DVector<Complex64>> {
+    let n = a.nrows();
+    ensure_dimension("matrix columns (must be square)", n, a.ncols())?;
+    if n == 0 {
+        return Err(NumericError::InvalidArgument { what: "matrix", reason: "is empty" });
+    }
+    ensure_finite(a.iter(), "matrix")?;
+    ensure_finite([eigenvalue.re, eigenvalue.im].iter(), "eigenvalue")?;
+
+    let norm = a.column_iter().map(|c| c.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+    let scale = norm.max(eigenvalue.norm());
+    if scale == 0.0 {
+        // A = 0 and λ = 0: every vector is an eigenvector.
+        let mut v = DVector::from_element(n, Complex64::new(0.0, 0.0));
+        v[0] = Complex64::new(1.0, 0.0);
+        return Ok(v);
+    }
+    let mut lu = ComplexLu::new(n, |i, j| {
+        let diagonal = if i == j { eigenvalue } else { Complex64::new(0.0, 0.0) };
+        Complex64::new(a[(i, j)], 0.0) - diagonal
+    });
+    lu.factor(f64::EPSILON * scale);
+
+    let mut x = vec![Complex64::new(1.0, 0.0); n];
+    for _ in 0..3 {
+        lu.solve_in_place(&mut x);
+        let largest = x.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        if !(largest.is_finite() && largest > 0.0) {
+            return Err(NumericError::EigenSolverFailed { dimension: n });
+        }
+        x.iter_mut().for_each(|z| *z /= largest);
+    }
+    let mut v = DVector::from_vec(x);
+    normalise_to_dominant(&mut v);
+
+    let residual = (0..n)
+        .map(|i| {
+            let av: Complex64 = (0..n).map(|j| v[j] * a[(i, j)]).sum();
+            (av - eigenvalue * v[i]).norm()
+        })
+        .fold(0.0, f64::max);
+    if residual > f64::EPSILON.sqrt() * scale {
+        return Err(NumericError::InvalidArgument {
+            what: "eigenvalue",
+            reason: "is not an eigenvalue of the matrix (inverse-iteration residual too large)",
+        });
+    }
+    Ok(v)
+}
+
+/// Divides by the first component whose modulus is within `10⁻⁹` (relative)
+/// of the largest, making it exactly `1 + 0i`.
+fn normalise_to_dominant(v: &mut DVector<Complex64>) {
+    let largest = v.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    if let Some(index) = v.iter().position(|z| z.norm() >= largest * (1.0 - 1e-9)) {
+        let pivot = v[index];
+        v.iter_mut().for_each(|z| *z /= pivot);
+        // Complex division need not return exactly 1 + 0i.
+        v[index] = Complex64::new(1.0, 0.0);
+    }
+}
+
+/// Dense complex LU with partial pivoting, row-major.
+struct ComplexLu {
+    n: usize,
+    lu: Vec<Complex64>,
+    pivots: Vec<usize>,
+}
+
+impl ComplexLu {
+    fn new(n: usize, entry: impl Fn(usize, usize) -> Complex64) -> Self {
+        let lu = (0..n * n).map(|k| entry(k / n, k % n)).collect();
+        Self { n, lu, pivots: vec![0; n] }
+    }
+
+    /// In-place factorisation; pivots smaller than `floor` are replaced by
+    /// `floor` (inverse iteration wants a huge, not an infinite, solution).
+    fn factor(&mut self, floor: f64) {
+        let n = self.n;
+        for k in 0..n {
+            let pivot_row = (k..n)
+                .max_by(|&i, &j| self.lu[i * n + k].norm().total_cmp(&self.lu[j * n + k].norm()))
+                .unwrap_or(k);
+            self.pivots[k] = pivot_row;
+            if pivot_row != k {
+                for j in 0..n {
+                    self.lu.swap(k * n + j, pivot_row * n + j);
+                }
+            }
+            if self.lu[k * n + k].norm() < floor {
+                self.lu[k * n + k] = Complex64::new(floor, 0.0);
+            }
+            let pivot = self.lu[k * n + k];
+            for i in k + 1..n {
+                let factor = self.lu[i * n + k] / pivot;
+                self.lu[i * n + k] = factor;
+                for j in k + 1..n {
+                    let ukj = self.lu[k * n + j];
+                    self.lu[i * n + j] -= factor * ukj;
+                }
+            }
+        }
+    }
+
+    fn solve_in_place(&self, x: &mut [Complex64]) {
+        let n = self.n;
+        for k in 0..n {
+            x.swap(k, self.pivots[k]);
+        }
+        for i in 0..n {
+            let mut sum = x[i];
+            for j in 0..i {
+                sum -= self.lu[i * n + j] * x[j];
+            }
+            x[i] = sum;
+        }
+        for i in (0..n).rev() {
+            let mut sum = x[i];
+            for j in i + 1..n {
+                sum -= self.lu[i * n + j] * x[j];
+            }
+            x[i] = sum / self.lu[i * n + i];
+        }
+    }
+}
+
+/// Amplitude ratios and phase angles of a complex mode relative to one
+/// reference coordinate: for component `v_i`,
+/// `amplitude_ratio[i] = |v_i| / |v_ref|` and
+/// `phase_degrees[i] = arg(v_i / v_ref)` in degrees, in `(−180°, 180°]`.
+/// A positive phase means coordinate `i` *leads* the reference (for
+/// `x(t) = Re(v e^{iωt})`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeShape {
+    /// Index of the reference coordinate (ratio 1, phase 0).
+    pub reference: usize,
+    /// `|v_i| / |v_ref|` for every coordinate.
+    pub amplitude_ratio: Vec<f64>,
+    /// `arg(v_i / v_ref)` in degrees for every coordinate.
+    pub phase_degrees: Vec<f64>,
+}
+
+/// Mode shape of `vector` relative to coordinate `reference` (see
+/// [`ModeShape`]). Pass a sub-slice (e.g. the first `n` entries of a state
+/// eigenvector `[q, q']`) to describe displacements only.
+///
+/// # Errors
+/// [`NumericError::DimensionMismatch`] if `reference` is out of range,
+/// [`NumericError::NonFinite`] on NaN/∞ components,
+/// [`NumericError::InvalidArgument`] if the reference component is zero.
+pub fn mode_shape(vector: &[Complex64], reference: usize) -> Result<ModeShape> {
+    if reference >= vector.len() {
+        return Err(NumericError::DimensionMismatch {
+            what: "mode-shape reference index (must be below the vector length)",
+            expected: vector.len(),
+            found: reference,
+        });
+    }
+    if !vector.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        return Err(NumericError::NonFinite { what: "mode-shape vector" });
+    }
+    let reference_value = vector[reference];
+    if reference_value.norm() == 0.0 {
+        return Err(NumericError::InvalidArgument {
+            what: "mode-shape reference coordinate",
+            reason: "has zero amplitude",
+        });
+    }
+    let relative: Vec<Complex64> = vector.iter().map(|z| z / reference_value).collect();
+    Ok(ModeShape {
+        reference,
+        amplitude_ratio: relative.iter().map(|z| z.norm()).collect(),
+        phase_degrees: relative.iter().map(|z| z.arg().to_degrees()).collect(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotation_generator_has_imaginary_pair() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, 0.0]);
+        let values = eigenvalues(&a).unwrap();
+        assert_eq!(values.len(), 2);
+        assert!((values[0] - Complex64::new(0.0, 2.0)).norm() < 1e-14);
+        assert!((values[1] - Complex64::new(0.0, -2.0)).norm() < 1e-14);
+    }
+
+    #[test]
+    fn triangular_matrix_returns_diagonal_sorted() {
+        let a = DMatrix::from_row_slice(3, 3, &[-1.0, 5.0, 7.0, 0.0, 3.0, 2.0, 0.0, 0.0, 0.5]);
+        let values = eigenvalues(&a).unwrap();
+        let re: Vec<f64> = values.iter().map(|z| z.re).collect();
+        for (got, want) in re.iter().zip([3.0, 0.5, -1.0]) {
+            assert!((got - want).abs() < 1e-13, "{re:?}");
+        }
+    }
+
+    #[test]
+    fn fixed_and_dynamic_agree() {
+        let a = SMatrix::<f64, 4, 4>::from_row_slice(&[
+            0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -0.7, 16.7, -16.7, 0.0, -14.9, -0.18, 0.0, -26.1,
+        ]);
+        let fixed = eigenvalues_fixed(&a).unwrap();
+        let dynamic = eigenvalues(&DMatrix::from_fn(4, 4, |i, j| a[(i, j)])).unwrap();
+        assert_eq!(fixed.to_vec(), dynamic);
+    }
+
+    #[test]
+    fn non_eigenvalue_is_rejected() {
+        let a = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 2.0]);
+        assert!(matches!(
+            eigenvector(&a, Complex64::new(1.5, 0.0)),
+            Err(NumericError::InvalidArgument { what: "eigenvalue", .. })
+        ));
+    }
+
+    #[test]
+    fn mode_shape_phases() {
+        let v = [Complex64::new(0.0, 2.0), Complex64::new(1.0, 0.0), Complex64::new(-1.0, 0.0)];
+        let shape = mode_shape(&v, 1).unwrap();
+        assert!((shape.amplitude_ratio[0] - 2.0).abs() < 1e-15);
+        assert!((shape.phase_degrees[0] - 90.0).abs() < 1e-12);
+        assert!((shape.phase_degrees[2] - 180.0).abs() < 1e-12);
+        assert_eq!(shape.phase_degrees[1], 0.0);
+        assert!(mode_shape(&v, 3).is_err());
+        assert!(mode_shape(&[Complex64::new(0.0, 0.0)], 0).is_err());
+    }
+}

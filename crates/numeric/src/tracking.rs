@@ -1,0 +1,243 @@
+//! Continuation of eigenvalue branches between parameter steps.
+//!
+//! Eigenvalues come out of a solver as an unordered set. To follow a branch
+//! `λ_b(p)` we predict where each branch should be at the new parameter by
+//! linear extrapolation from the last two accepted points (a secant
+//! predictor), then assign the new eigenvalues to the predictions by a
+//! minimum-cost perfect matching with cost `|predicted_b − μ_j|²`.
+//! Sorting (by real part, say) would swap branches wherever two real parts
+//! cross; matching against a prediction rather than against the previous
+//! point keeps branches apart even when two eigenvalues pass closer to each
+//! other than the step size moves them.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
+
+/// Minimum-cost assignment for a square cost matrix: returns `assignment`
+/// with `assignment[row] = column`, minimising `Σ_row cost[(row, column)]`.
+///
+/// Hungarian (Kuhn–Munkres) algorithm with dual potentials, `O(n³)`.
+///
+/// # Errors
+/// [`NumericError::DimensionMismatch`] if not square,
+/// [`NumericError::NonFinite`] on NaN/∞ costs.
+pub fn optimal_assignment(cost: &DMatrix<f64>) -> Result<Vec<usize>> {
+    let n = cost.nrows();
+    ensure_dimension("cost matrix columns (must be square)", n, cost.ncols())?;
+    ensure_finite(cost.iter(), "cost matrix")?;
+    let row_major: Vec<f64> = (0..n * n).map(|k| cost[(k / n, k % n)]).collect();
+    let mut assignment = vec![0; n];
+    Hungarian::default().solve(n, &row_major, &mut assignment);
+    Ok(assignment)
+}
+
+/// Reusable buffers for the Hungarian algorithm (1-based internally, with
+/// column 0 as the virtual start column).
+#[derive(Debug, Default)]
+pub(crate) struct Hungarian {
+    row_potential: Vec<f64>,
+    column_potential: Vec<f64>,
+    row_of_column: Vec<usize>,
+    previous_column: Vec<usize>,
+    slack: Vec<f64>,
+    visited: Vec<bool>,
+}
+
+impl Hungarian {
+    /// `cost` is row-major `n × n` and must be finite.
+    pub(crate) fn solve(&mut self, n: usize, cost: &[f64], assignment: &mut [usize]) {
+        let reset = |v: &mut Vec<f64>| {
+            v.clear();
+            v.resize(n + 1, 0.0);
+        };
+        reset(&mut self.row_potential);
+        reset(&mut self.column_potential);
+        self.row_of_column.clear();
+        self.row_of_column.resize(n + 1, 0);
+        self.previous_column.clear();
+        self.previous_column.resize(n + 1, 0);
+
+        for row in 1..=n {
+            self.row_of_column[0] = row;
+            let mut column = 0;
+            self.slack.clear();
+            self.slack.resize(n + 1, f64::INFINITY);
+            self.visited.clear();
+            self.visited.resize(n + 1, false);
+            loop {
+                self.visited[column] = true;
+                let current_row = self.row_of_column[column];
+                let mut delta = f64::INFINITY;
+                let mut next_column = 0;
+                for j in 1..=n {
+                    if self.visited[j] {
+                        continue;
+                    }
+                    let reduced = cost[(current_row - 1) * n + (j - 1)]
+                        - self.row_potential[current_row]
+                        - self.column_potential[j];
+                    if reduced < self.slack[j] {
+                        self.slack[j] = reduced;
+                        self.previous_column[j] = column;
+                    }
+                    if self.slack[j] < delta {
+                        delta = self.slack[j];
+                        next_column = j;
+                    }
+                }
+                if next_column == 0 {
+                    // Unreachable for finite costs; never loop forever.
+                    for (r, a) in assignment.iter_mut().enumerate() {
+                        *a = r;
+                    }
+                    return;
+                }
+                for j in 0..=n {
+                    if self.visited[j] {
+                        self.row_potential[self.row_of_column[j]] += delta;
+                        self.column_potential[j] -= delta;
+                    } else {
+                        self.slack[j] -= delta;
+                    }
+                }
+                column = next_column;
+                if self.row_of_column[column] == 0 {
+                    break;
+                }
+            }
+            // Augment along the alternating path back to the start column.
+            loop {
+                let previous = self.previous_column[column];
+                self.row_of_column[column] = self.row_of_column[previous];
+                column = previous;
+                if column == 0 {
+                    break;
+                }
+            }
+        }
+        for j in 1..=n {
+            assignment[self.row_of_column[j] - 1] = j - 1;
+        }
+    }
+}
+
+/// Predicts branch positions at `p_new` by secant extrapolation from the
+/// last point (`p_last`, `last`) and, if given, the one before it. The
+/// extrapolation factor is capped at 2 so that an irregular parameter grid
+/// cannot fling the prediction far away.
+pub(crate) fn predict(
+    before: Option<(f64, &[Complex64])>,
+    p_last: f64,
+    last: &[Complex64],
+    p_new: f64,
+    out: &mut Vec<Complex64>,
+) {
+    out.clear();
+    match before {
+        Some((p_before, values_before)) if p_last != p_before => {
+            let ratio = ((p_new - p_last) / (p_last - p_before)).clamp(-2.0, 2.0);
+            out.extend(last.iter().zip(values_before).map(|(l, b)| l + (l - b) * ratio));
+        }
+        _ => out.extend_from_slice(last),
+    }
+}
+
+/// Matches fresh eigenvalues to predicted branch positions.
+#[derive(Debug, Default)]
+pub(crate) struct BranchMatcher {
+    hungarian: Hungarian,
+    cost: Vec<f64>,
+    assignment: Vec<usize>,
+    reordered: Vec<Complex64>,
+}
+
+impl BranchMatcher {
+    /// Permutes `values` in place so that `values[b]` continues branch `b`
+    /// (whose predicted position is `predicted[b]`). Returns whether the
+    /// permutation was the identity.
+    pub(crate) fn reorder(&mut self, predicted: &[Complex64], values: &mut [Complex64]) -> bool {
+        let n = values.len();
+        debug_assert_eq!(predicted.len(), n);
+        // Cap costs so that the sum over n entries cannot overflow.
+        let cap = f64::MAX / (4.0 * n.max(1) as f64);
+        self.cost.clear();
+        for p in predicted {
+            self.cost.extend(values.iter().map(|v| (v - p).norm_sqr().min(cap)));
+        }
+        self.assignment.clear();
+        self.assignment.resize(n, 0);
+        self.hungarian.solve(n, &self.cost, &mut self.assignment);
+        let identity = self.assignment.iter().enumerate().all(|(b, &j)| b == j);
+        if !identity {
+            self.reordered.clear();
+            self.reordered.extend(self.assignment.iter().map(|&j| values[j]));
+            values.copy_from_slice(&self.reordered);
+        }
+        identity
+    }
+
+    /// The permutation found by the last [`Self::reorder`]:
+    /// `new[b] = old[permutation[b]]`.
+    pub(crate) fn last_permutation(&self) -> &[usize] {
+        &self.assignment
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Exhaustive minimum over all permutations, for comparison.
+    fn brute_force(n: usize, cost: &[f64]) -> f64 {
+        fn recurse(row: usize, n: usize, cost: &[f64], used: &mut Vec<bool>, acc: f64, best: &mut f64) {
+            if row == n {
+                *best = best.min(acc);
+                return;
+            }
+            for col in 0..n {
+                if !used[col] {
+                    used[col] = true;
+                    recurse(row + 1, n, cost, used, acc + cost[row * n + col], best);
+                    used[col] = false;
+                }
+            }
+        }
+        let mut best = f64::INFINITY;
+        recurse(0, n, cost, &mut vec![false; n], 0.0, &mut best);
+        best
+    }
+
+    #[test]
+    fn hungarian_matches_brute_force() {
+        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut hungarian = Hungarian::default();
+        for n in 1..=6 {
+            for _ in 0..50 {
+                let cost: Vec<f64> = (0..n * n).map(|_| (next() * 10.0).floor() - 3.0).collect();
+                let mut assignment = vec![0; n];
+                hungarian.solve(n, &cost, &mut assignment);
+                let mut seen = vec![false; n];
+                assignment.iter().for_each(|&c| seen[c] = true);
+                assert!(seen.iter().all(|&s| s), "not a permutation: {assignment:?}");
+                let total: f64 = assignment.iter().enumerate().map(|(r, &c)| cost[r * n + c]).sum();
+                assert_eq!(total, brute_force(n, &cost), "n = {n}, cost = {cost:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn public_assignment_rejects_nan() {
+        let cost = DMatrix::from_row_slice(2, 2, &[1.0, f64::NAN, 0.0, 1.0]);
+        assert!(matches!(optimal_assignment(&cost), Err(NumericError::NonFinite { .. })));
+        let cost = DMatrix::from_row_slice(2, 2, &[5.0, 1.0, 1.0, 5.0]);
+        assert_eq!(optimal_assignment(&cost).unwrap(), vec![1, 0]);
+    }
+}
