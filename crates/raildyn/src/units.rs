@@ -55,9 +55,7 @@ impl UnitSystem {
 
     /// The unit system whose [`name`](Self::name) is exactly `name`, if any.
     pub fn from_name(name: &str) -> Option<UnitSystem> {
-        UnitSystem::ALL
-            .into_iter()
-            .find(|system| system.name() == name)
+        UnitSystem::ALL.into_iter().find(|system| system.name() == name)
     }
 
     /// How many SI units one unit of `dimension` in this system is.
@@ -145,11 +143,7 @@ impl Dimension {
 /// result is `value` multiplied (to SI) or divided (from SI) by one factor,
 /// so it carries a single rounding.
 pub fn convert(value: f64, dimension: Dimension, from: UnitSystem, to: UnitSystem) -> f64 {
-    if from == to {
-        value
-    } else {
-        value * from.si_factor(dimension) / to.si_factor(dimension)
-    }
+    if from == to { value } else { value * from.si_factor(dimension) / to.si_factor(dimension) }
 }
 
 /// Converts `value`, a quantity of `dimension` stated in `from` units, to SI.
@@ -182,29 +176,13 @@ mod tests {
     #[test]
     fn factors_are_nearest_to_the_exact_definitions() {
         assert!(is_nearest(METRES_PER_FOOT, 3048, 10_000));
-        assert!(is_nearest(
-            NEWTONS_PER_POUND_FORCE,
-            44_482_216_152_605,
-            10i128.pow(13)
-        ));
+        assert!(is_nearest(NEWTONS_PER_POUND_FORCE, 44_482_216_152_605, 10i128.pow(13)));
         // slug = lbf / ft = (44482216152605e-13) / (3048e-4)
-        assert!(is_nearest(
-            KILOGRAMS_PER_SLUG,
-            44_482_216_152_605,
-            3048 * 10i128.pow(9)
-        ));
+        assert!(is_nearest(KILOGRAMS_PER_SLUG, 44_482_216_152_605, 3048 * 10i128.pow(9)));
         // slug ft^2 = lbf ft = 44482216152605e-13 * 3048e-4
-        assert!(is_nearest(
-            KILOGRAM_METRES_SQUARED_PER_SLUG_FOOT_SQUARED,
-            44_482_216_152_605 * 3048,
-            10i128.pow(17)
-        ));
+        assert!(is_nearest(KILOGRAM_METRES_SQUARED_PER_SLUG_FOOT_SQUARED, 44_482_216_152_605 * 3048, 10i128.pow(17)));
         // The computed quotient is one ulp off, which is why the literal is used.
-        assert!(!is_nearest(
-            NEWTONS_PER_POUND_FORCE / METRES_PER_FOOT,
-            44_482_216_152_605,
-            3048 * 10i128.pow(9)
-        ));
+        assert!(!is_nearest(NEWTONS_PER_POUND_FORCE / METRES_PER_FOOT, 44_482_216_152_605, 3048 * 10i128.pow(9)));
     }
 
     #[test]

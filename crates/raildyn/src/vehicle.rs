@@ -74,9 +74,7 @@ impl ModelKind {
 
     /// The model kind whose [`name`](Self::name) is exactly `name`, if any.
     pub fn from_name(name: &str) -> Option<ModelKind> {
-        ModelKind::ALL
-            .into_iter()
-            .find(|model| model.name() == name)
+        ModelKind::ALL.into_iter().find(|model| model.name() == name)
     }
 }
 
@@ -115,11 +113,7 @@ impl TreadRadius {
     }
 
     fn from_f64(radius: f64) -> TreadRadius {
-        if radius == f64::INFINITY {
-            TreadRadius::Coned
-        } else {
-            TreadRadius::Finite(radius)
-        }
+        if radius == f64::INFINITY { TreadRadius::Coned } else { TreadRadius::Finite(radius) }
     }
 }
 
@@ -231,46 +225,17 @@ impl VehicleKey {
         use Presence::*;
         use ValueRule::*;
         let (name, symbol, meaning, dimension, rule, presence) = match self {
-            VehicleKey::ReferenceSpeed => (
-                "reference_speed",
-                "V0",
-                "reference speed",
-                Speed,
-                Positive,
-                Required,
-            ),
-            VehicleKey::RollingRadius => (
-                "rolling_radius",
-                "r0",
-                "tread circle radius, wheelset central",
-                Length,
-                Positive,
-                Required,
-            ),
-            VehicleKey::ContactHalfDistance => (
-                "contact_half_distance",
-                "l",
-                "half distance between the contact points",
-                Length,
-                Positive,
-                Required,
-            ),
-            VehicleKey::SuspensionHalfSpan => (
-                "suspension_half_span",
-                "d",
-                "half span of the longitudinal springs",
-                Length,
-                Positive,
-                Required,
-            ),
-            VehicleKey::WheelsetMass => (
-                "wheelset_mass",
-                "m",
-                "mass of one wheelset",
-                Mass,
-                Positive,
-                Required,
-            ),
+            VehicleKey::ReferenceSpeed => ("reference_speed", "V0", "reference speed", Speed, Positive, Required),
+            VehicleKey::RollingRadius => {
+                ("rolling_radius", "r0", "tread circle radius, wheelset central", Length, Positive, Required)
+            }
+            VehicleKey::ContactHalfDistance => {
+                ("contact_half_distance", "l", "half distance between the contact points", Length, Positive, Required)
+            }
+            VehicleKey::SuspensionHalfSpan => {
+                ("suspension_half_span", "d", "half span of the longitudinal springs", Length, Positive, Required)
+            }
+            VehicleKey::WheelsetMass => ("wheelset_mass", "m", "mass of one wheelset", Mass, Positive, Required),
             VehicleKey::WheelsetYawInertia => (
                 "wheelset_yaw_inertia",
                 "C",
@@ -280,22 +245,12 @@ impl VehicleKey {
                 Required,
             ),
             VehicleKey::AxleLoad => ("axle_load", "W", "axle load", Force, Positive, Required),
-            VehicleKey::KLongitudinal => (
-                "k_longitudinal",
-                "k1",
-                "longitudinal suspension stiffness per side",
-                Stiffness,
-                Positive,
-                Required,
-            ),
-            VehicleKey::KLateral => (
-                "k_lateral",
-                "k2",
-                "lateral suspension stiffness per side",
-                Stiffness,
-                Positive,
-                Required,
-            ),
+            VehicleKey::KLongitudinal => {
+                ("k_longitudinal", "k1", "longitudinal suspension stiffness per side", Stiffness, Positive, Required)
+            }
+            VehicleKey::KLateral => {
+                ("k_lateral", "k2", "lateral suspension stiffness per side", Stiffness, Positive, Required)
+            }
             VehicleKey::CLongitudinal => (
                 "c_longitudinal",
                 "d1",
@@ -304,30 +259,15 @@ impl VehicleKey {
                 NonNegative,
                 DefaultZero,
             ),
-            VehicleKey::CLateral => (
-                "c_lateral",
-                "d2",
-                "lateral viscous suspension damping per side",
-                Damping,
-                NonNegative,
-                DefaultZero,
-            ),
-            VehicleKey::CreepLongitudinal => (
-                "creep_longitudinal",
-                "f",
-                "longitudinal creep coefficient",
-                CreepCoefficient,
-                Positive,
-                Required,
-            ),
-            VehicleKey::CreepLateral => (
-                "creep_lateral",
-                "f'",
-                "lateral creep coefficient",
-                CreepCoefficient,
-                Positive,
-                Required,
-            ),
+            VehicleKey::CLateral => {
+                ("c_lateral", "d2", "lateral viscous suspension damping per side", Damping, NonNegative, DefaultZero)
+            }
+            VehicleKey::CreepLongitudinal => {
+                ("creep_longitudinal", "f", "longitudinal creep coefficient", CreepCoefficient, Positive, Required)
+            }
+            VehicleKey::CreepLateral => {
+                ("creep_lateral", "f'", "lateral creep coefficient", CreepCoefficient, Positive, Required)
+            }
             VehicleKey::TreadRadius => (
                 "tread_radius",
                 "R",
@@ -336,30 +276,15 @@ impl VehicleKey {
                 ValueRule::TreadRadius,
                 Required,
             ),
-            VehicleKey::RailHeadRadius => (
-                "rail_head_radius",
-                "R'",
-                "radius of curvature of the rail head",
-                Length,
-                Positive,
-                Required,
-            ),
-            VehicleKey::ContactAngle => (
-                "contact_angle",
-                "delta0",
-                "contact plane angle, wheelset central",
-                Angle,
-                SmallAngle,
-                Required,
-            ),
-            VehicleKey::BogieMass => (
-                "bogie_mass",
-                "gamma*m",
-                "mass of the bogie frame with both wheelsets",
-                Mass,
-                Positive,
-                BogieOnly,
-            ),
+            VehicleKey::RailHeadRadius => {
+                ("rail_head_radius", "R'", "radius of curvature of the rail head", Length, Positive, Required)
+            }
+            VehicleKey::ContactAngle => {
+                ("contact_angle", "delta0", "contact plane angle, wheelset central", Angle, SmallAngle, Required)
+            }
+            VehicleKey::BogieMass => {
+                ("bogie_mass", "gamma*m", "mass of the bogie frame with both wheelsets", Mass, Positive, BogieOnly)
+            }
             VehicleKey::BogieYawInertia => (
                 "bogie_yaw_inertia",
                 "jbar*m*l^2",
@@ -368,23 +293,11 @@ impl VehicleKey {
                 Positive,
                 BogieOnly,
             ),
-            VehicleKey::SemiWheelbase => (
-                "semi_wheelbase",
-                "beta*l",
-                "half the bogie wheelbase",
-                Length,
-                Positive,
-                BogieOnly,
-            ),
+            VehicleKey::SemiWheelbase => {
+                ("semi_wheelbase", "beta*l", "half the bogie wheelbase", Length, Positive, BogieOnly)
+            }
         };
-        KeyInfo {
-            name,
-            symbol,
-            meaning,
-            dimension,
-            rule,
-            presence,
-        }
+        KeyInfo { name, symbol, meaning, dimension, rule, presence }
     }
 
     /// The key as written in a vehicle file, e.g. `k_lateral`.
@@ -429,9 +342,7 @@ const UNITS_KEY: &str = "units";
 
 /// Every key a vehicle file may contain, for suggestions and messages.
 fn accepted_key_names() -> impl Iterator<Item = &'static str> {
-    [MODEL_KEY, UNITS_KEY]
-        .into_iter()
-        .chain(VehicleKey::ALL.into_iter().map(VehicleKey::name))
+    [MODEL_KEY, UNITS_KEY].into_iter().chain(VehicleKey::ALL.into_iter().map(VehicleKey::name))
 }
 
 /// The bogie-only quantities of a bogie file, in the file's units.
@@ -490,10 +401,7 @@ type KeyValues = [Option<f64>; VehicleKey::COUNT];
 impl VehicleSpec {
     /// Reads a vehicle from TOML text; `file_name` only labels the messages.
     pub fn from_toml_str(text: &str, file_name: &str) -> Result<VehicleSpec, VehicleFileError> {
-        let error = |problems| VehicleFileError {
-            file: file_name.to_string(),
-            problems,
-        };
+        let error = |problems| VehicleFileError { file: file_name.to_string(), problems };
         let table = match text.parse::<toml::Table>() {
             Ok(table) => table,
             Err(syntax) => return Err(error(vec![syntax_problem(text, &syntax)])),
@@ -501,24 +409,18 @@ impl VehicleSpec {
         let mut problems = Vec::new();
         let model_names = ModelKind::ALL.map(ModelKind::name);
         let model = read_name(&table, MODEL_KEY, &model_names, &mut problems, |found| {
-            ModelKind::from_name(found).ok_or_else(|| ProblemKind::UnknownModel {
-                found: found.to_string(),
-            })
+            ModelKind::from_name(found).ok_or_else(|| ProblemKind::UnknownModel { found: found.to_string() })
         });
         let unit_names = UnitSystem::ALL.map(UnitSystem::name);
         let units = read_name(&table, UNITS_KEY, &unit_names, &mut problems, |found| {
-            UnitSystem::from_name(found).ok_or_else(|| ProblemKind::UnknownUnits {
-                found: found.to_string(),
-            })
+            UnitSystem::from_name(found).ok_or_else(|| ProblemKind::UnknownUnits { found: found.to_string() })
         });
         let values = read_values(&table, model, units, &mut problems);
         for key in table.keys() {
             if !accepted_key_names().any(|name| name == key) {
                 problems.push(Problem::new(
                     key,
-                    ProblemKind::UnknownKey {
-                        suggestion: suggest_key(key).map(str::to_string),
-                    },
+                    ProblemKind::UnknownKey { suggestion: suggest_key(key).map(str::to_string) },
                 ));
             }
         }
@@ -549,12 +451,7 @@ impl VehicleSpec {
             Ok(text) => VehicleSpec::from_toml_str(&text, &file_name),
             Err(io_error) => Err(VehicleFileError {
                 file: file_name,
-                problems: vec![Problem::new(
-                    "",
-                    ProblemKind::Unreadable {
-                        message: io_error.to_string(),
-                    },
-                )],
+                problems: vec![Problem::new("", ProblemKind::Unreadable { message: io_error.to_string() })],
             }),
         }
     }
@@ -563,11 +460,7 @@ impl VehicleSpec {
     /// reads back to an equal spec. Numbers use the shortest representation
     /// that round-trips, and every key carries a comment with its symbol and unit.
     pub fn to_toml_string(&self) -> String {
-        let mut text = format!(
-            "model = \"{}\"\nunits = \"{}\"\n\n",
-            self.model(),
-            self.units
-        );
+        let mut text = format!("model = \"{}\"\nunits = \"{}\"\n\n", self.model(), self.units);
         for key in VehicleKey::ALL {
             let Some(value) = self.value(key) else {
                 continue;
@@ -594,12 +487,9 @@ impl VehicleSpec {
     pub fn to_units(&self, units: UnitSystem) -> VehicleSpec {
         let mut converted: KeyValues = [None; VehicleKey::COUNT];
         for key in VehicleKey::ALL {
-            converted[key as usize] = self
-                .value(key)
-                .map(|value| convert(value, key.dimension(), self.units, units));
+            converted[key as usize] = self.value(key).map(|value| convert(value, key.dimension(), self.units, units));
         }
-        VehicleSpec::from_values(units, self.model(), &converted)
-            .expect("converting a complete spec keeps every key")
+        VehicleSpec::from_values(units, self.model(), &converted).expect("converting a complete spec keeps every key")
     }
 
     /// The value of `key` in this spec's units: `None` for a bogie key of a
@@ -772,18 +662,11 @@ fn read_name<T>(
     parse: impl FnOnce(&str) -> Result<T, ProblemKind>,
 ) -> Option<T> {
     let outcome = match table.get(key) {
-        None => Err(ProblemKind::MissingKey {
-            expected: format!("one of {}", quoted_list(accepted)),
-        }),
+        None => Err(ProblemKind::MissingKey { expected: format!("one of {}", quoted_list(accepted)) }),
         Some(toml::Value::String(found)) => parse(found),
-        Some(other) => Err(ProblemKind::WrongType {
-            expected: "a string".to_string(),
-            found: describe_value(other),
-        }),
+        Some(other) => Err(ProblemKind::WrongType { expected: "a string".to_string(), found: describe_value(other) }),
     };
-    outcome
-        .map_err(|kind| problems.push(Problem::new(key, kind)))
-        .ok()
+    outcome.map_err(|kind| problems.push(Problem::new(key, kind))).ok()
 }
 
 /// Reads and checks every numeric key. Bogie keys are required only when the
@@ -799,9 +682,7 @@ fn read_values(
     for key in VehicleKey::ALL {
         let info = key.info();
         let outcome = match (table.get(info.name), info.presence, model) {
-            (Some(_), Presence::BogieOnly, Some(ModelKind::Wheelset)) => {
-                Err(ProblemKind::BogieKeyInWheelsetFile)
-            }
+            (Some(_), Presence::BogieOnly, Some(ModelKind::Wheelset)) => Err(ProblemKind::BogieKeyInWheelsetFile),
             (Some(value), _, _) => read_number(key, value),
             (None, Presence::DefaultZero, _) => Ok(0.0),
             (None, Presence::Required, _) | (None, Presence::BogieOnly, Some(ModelKind::Bogie)) => {
@@ -831,18 +712,13 @@ fn read_number(key: VehicleKey, value: &toml::Value) -> Result<f64, ProblemKind>
         toml::Value::Float(number) => *number,
         // Integers are accepted as numbers (`axle_load = 9300`).
         toml::Value::Integer(integer) => *integer as f64,
-        toml::Value::String(text) if matches!(rule, ValueRule::TreadRadius) && text == "inf" => {
-            f64::INFINITY
-        }
+        toml::Value::String(text) if matches!(rule, ValueRule::TreadRadius) && text == "inf" => f64::INFINITY,
         other => {
             let expected = match rule {
                 ValueRule::TreadRadius => "a number or the string \"inf\" (coned wheel)",
                 _ => "a number",
             };
-            return Err(ProblemKind::WrongType {
-                expected: expected.to_string(),
-                found: describe_value(other),
-            });
+            return Err(ProblemKind::WrongType { expected: expected.to_string(), found: describe_value(other) });
         }
     };
     check_value(rule, number)
@@ -858,9 +734,7 @@ fn check_value(rule: ValueRule, value: f64) -> Result<f64, ProblemKind> {
         ValueRule::NonNegative if value < 0.0 => Err(ProblemKind::Negative { value }),
         ValueRule::NonNegative => Ok(value + 0.0), // -0.0 + 0.0 == +0.0
         _ if value <= 0.0 => Err(ProblemKind::NotPositive { value }),
-        ValueRule::SmallAngle if value > MAX_CONTACT_ANGLE => {
-            Err(ProblemKind::ContactAngleNotSmall { value })
-        }
+        ValueRule::SmallAngle if value > MAX_CONTACT_ANGLE => Err(ProblemKind::ContactAngleNotSmall { value }),
         _ => Ok(value),
     }
 }
@@ -873,22 +747,12 @@ fn check_relations(values: &KeyValues, units: Option<UnitSystem>) -> Vec<Problem
     let mut problems = Vec::new();
 
     // Eq. (3) ε = l/(R − R') and eq. (5) λ = Rδ0/(R − R') need R > R'.
-    if let (Some(tread), Some(rail_head)) = (
-        get(VehicleKey::TreadRadius),
-        get(VehicleKey::RailHeadRadius),
-    ) {
+    if let (Some(tread), Some(rail_head)) = (get(VehicleKey::TreadRadius), get(VehicleKey::RailHeadRadius)) {
         let unit = unit(Dimension::Length);
         let kind = if tread == rail_head {
-            Some(ProblemKind::TreadRadiusEqualsRailHead {
-                radius: tread,
-                unit,
-            })
+            Some(ProblemKind::TreadRadiusEqualsRailHead { radius: tread, unit })
         } else if tread < rail_head {
-            Some(ProblemKind::TreadRadiusBelowRailHead {
-                tread_radius: tread,
-                rail_head_radius: rail_head,
-                unit,
-            })
+            Some(ProblemKind::TreadRadiusBelowRailHead { tread_radius: tread, rail_head_radius: rail_head, unit })
         } else {
             None
         };
@@ -903,27 +767,17 @@ fn check_relations(values: &KeyValues, units: Option<UnitSystem>) -> Vec<Problem
         if bogie_mass < wheelsets_mass * (1.0 - BOGIE_CHECK_SLACK) {
             problems.push(Problem::new(
                 VehicleKey::BogieMass.name(),
-                ProblemKind::BogieLighterThanWheelsets {
-                    bogie_mass,
-                    wheelsets_mass,
-                    unit: unit(Dimension::Mass),
-                },
+                ProblemKind::BogieLighterThanWheelsets { bogie_mass, wheelsets_mass, unit: unit(Dimension::Mass) },
             ));
         }
     }
-    if let (
-        Some(bogie_yaw_inertia),
-        Some(wheelset_mass),
-        Some(wheelset_yaw_inertia),
-        Some(semi_wheelbase),
-    ) = (
+    if let (Some(bogie_yaw_inertia), Some(wheelset_mass), Some(wheelset_yaw_inertia), Some(semi_wheelbase)) = (
         get(VehicleKey::BogieYawInertia),
         wheelset_mass,
         get(VehicleKey::WheelsetYawInertia),
         get(VehicleKey::SemiWheelbase),
     ) {
-        let wheelsets_yaw_inertia =
-            2.0 * (wheelset_yaw_inertia + wheelset_mass * semi_wheelbase * semi_wheelbase);
+        let wheelsets_yaw_inertia = 2.0 * (wheelset_yaw_inertia + wheelset_mass * semi_wheelbase * semi_wheelbase);
         if bogie_yaw_inertia < wheelsets_yaw_inertia * (1.0 - BOGIE_CHECK_SLACK) {
             problems.push(Problem::new(
                 VehicleKey::BogieYawInertia.name(),
@@ -939,17 +793,10 @@ fn check_relations(values: &KeyValues, units: Option<UnitSystem>) -> Vec<Problem
 }
 
 /// Problems that appear only once valid `values` in `units` are converted to `other`.
-fn representability_problems(
-    values: &KeyValues,
-    units: UnitSystem,
-    other: UnitSystem,
-) -> Vec<Problem> {
+fn representability_problems(values: &KeyValues, units: UnitSystem, other: UnitSystem) -> Vec<Problem> {
     let not_representable = |problem: Problem| Problem {
         key: problem.key,
-        kind: ProblemKind::NotRepresentable {
-            units: other,
-            problem: Box::new(problem.kind),
-        },
+        kind: ProblemKind::NotRepresentable { units: other, problem: Box::new(problem.kind) },
     };
     let mut converted: KeyValues = [None; VehicleKey::COUNT];
     let mut problems = Vec::new();
@@ -963,11 +810,7 @@ fn representability_problems(
             Err(kind) => problems.push(not_representable(Problem::new(key.name(), kind))),
         }
     }
-    problems.extend(
-        check_relations(&converted, Some(other))
-            .into_iter()
-            .map(not_representable),
-    );
+    problems.extend(check_relations(&converted, Some(other)).into_iter().map(not_representable));
     problems
 }
 
@@ -1085,20 +928,12 @@ fn quote(text: &str) -> String {
 
 /// `value` followed by its unit symbol, if there is one.
 fn quantity(value: f64, unit: &str) -> String {
-    if unit.is_empty() {
-        format!("{value:?}")
-    } else {
-        format!("{value:?} {unit}")
-    }
+    if unit.is_empty() { format!("{value:?}") } else { format!("{value:?} {unit}") }
 }
 
 /// `"a", "b"` from a list of names.
 fn quoted_list(names: &[&str]) -> String {
-    names
-        .iter()
-        .map(|name| format!("\"{name}\""))
-        .collect::<Vec<_>>()
-        .join(", ")
+    names.iter().map(|name| format!("\"{name}\"")).collect::<Vec<_>>().join(", ")
 }
 
 /// Every problem found in one vehicle file.
@@ -1114,9 +949,7 @@ pub struct VehicleFileError {
 impl VehicleFileError {
     /// The problems reported for `key`.
     pub fn problems_for<'a>(&'a self, key: &'a str) -> impl Iterator<Item = &'a Problem> + 'a {
-        self.problems
-            .iter()
-            .filter(move |problem| problem.key == key)
+        self.problems.iter().filter(move |problem| problem.key == key)
     }
 }
 
@@ -1147,10 +980,7 @@ pub struct Problem {
 
 impl Problem {
     fn new(key: &str, kind: ProblemKind) -> Problem {
-        Problem {
-            key: key.to_string(),
-            kind,
-        }
+        Problem { key: key.to_string(), kind }
     }
 }
 
@@ -1159,11 +989,7 @@ impl fmt::Display for Problem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if self.key.is_empty() {
             write!(f, "{}", self.kind)
-        } else if self
-            .key
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-        {
+        } else if self.key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
             write!(f, "{}: {}", self.key, self.kind)
         } else {
             // Quoted TOML keys may hold anything, including newlines.
@@ -1285,24 +1111,17 @@ pub enum ProblemKind {
 impl fmt::Display for ProblemKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ProblemKind::Syntax {
-                message,
-                line: Some(line),
-                column: Some(column),
-            } => write!(
-                f,
-                "TOML syntax error at line {line}, column {column}: {message}"
-            ),
+            ProblemKind::Syntax { message, line: Some(line), column: Some(column) } => {
+                write!(f, "TOML syntax error at line {line}, column {column}: {message}")
+            }
             ProblemKind::Syntax { message, .. } => write!(f, "TOML syntax error: {message}"),
             ProblemKind::Unreadable { message } => write!(f, "cannot read the file: {message}"),
-            ProblemKind::UnknownKey {
-                suggestion: Some(suggestion),
-            } => write!(f, "unknown key; did you mean `{suggestion}`?"),
-            ProblemKind::UnknownKey { suggestion: None } => write!(
-                f,
-                "unknown key; the accepted keys are {}",
-                accepted_key_names().collect::<Vec<_>>().join(", ")
-            ),
+            ProblemKind::UnknownKey { suggestion: Some(suggestion) } => {
+                write!(f, "unknown key; did you mean `{suggestion}`?")
+            }
+            ProblemKind::UnknownKey { suggestion: None } => {
+                write!(f, "unknown key; the accepted keys are {}", accepted_key_names().collect::<Vec<_>>().join(", "))
+            }
             ProblemKind::MissingKey { expected } => {
                 write!(f, "missing required key ({expected})")
             }
@@ -1316,10 +1135,7 @@ impl fmt::Display for ProblemKind {
                 write!(f, "value must be positive, found {value:?}")
             }
             ProblemKind::Negative { value } => {
-                write!(
-                    f,
-                    "value must not be negative (zero means no damping), found {value:?}"
-                )
+                write!(f, "value must not be negative (zero means no damping), found {value:?}")
             }
             ProblemKind::ContactAngleNotSmall { value } => write!(
                 f,
@@ -1338,10 +1154,9 @@ impl fmt::Display for ProblemKind {
                 quote(found),
                 quoted_list(&ModelKind::ALL.map(ModelKind::name))
             ),
-            ProblemKind::BogieKeyInWheelsetFile => write!(
-                f,
-                "bogie key in a wheelset file (set model = \"bogie\" or remove the key)"
-            ),
+            ProblemKind::BogieKeyInWheelsetFile => {
+                write!(f, "bogie key in a wheelset file (set model = \"bogie\" or remove the key)")
+            }
             ProblemKind::TreadRadiusEqualsRailHead { radius, unit } => write!(
                 f,
                 "tread radius R equals rail head radius R' ({}): the \
@@ -1350,11 +1165,7 @@ impl fmt::Display for ProblemKind {
                  displacement is prevented; the theory needs R > R' (or \"inf\" for a coned wheel)",
                 quantity(*radius, unit)
             ),
-            ProblemKind::TreadRadiusBelowRailHead {
-                tread_radius,
-                rail_head_radius,
-                unit,
-            } => write!(
+            ProblemKind::TreadRadiusBelowRailHead { tread_radius, rail_head_radius, unit } => write!(
                 f,
                 "tread radius R = {} is smaller than rail head radius R' = {}: the theory needs R > R', a concave worn tread \
                  enclosing the convex rail head at one contact point; with R < R' eq. (3) and \
@@ -1363,22 +1174,14 @@ impl fmt::Display for ProblemKind {
                 quantity(*tread_radius, unit),
                 quantity(*rail_head_radius, unit)
             ),
-            ProblemKind::BogieLighterThanWheelsets {
-                bogie_mass,
-                wheelsets_mass,
-                unit,
-            } => write!(
+            ProblemKind::BogieLighterThanWheelsets { bogie_mass, wheelsets_mass, unit } => write!(
                 f,
                 "bogie mass γm = {} is less than the mass of its two wheelsets, 2m = {}; \
                  bogie_mass is the frame together with both wheelsets",
                 quantity(*bogie_mass, unit),
                 quantity(*wheelsets_mass, unit)
             ),
-            ProblemKind::BogieYawInertiaTooSmall {
-                bogie_yaw_inertia,
-                wheelsets_yaw_inertia,
-                unit,
-            } => write!(
+            ProblemKind::BogieYawInertiaTooSmall { bogie_yaw_inertia, wheelsets_yaw_inertia, unit } => write!(
                 f,
                 "bogie yaw inertia j̄ml² = {} is less than its two wheelsets alone give \
                  about the bogie centre, 2(C + m(βl)²) = {}; bogie_yaw_inertia is the \
@@ -1387,10 +1190,7 @@ impl fmt::Display for ProblemKind {
                 quantity(*wheelsets_yaw_inertia, unit)
             ),
             ProblemKind::NotRepresentable { units, problem } => {
-                write!(
-                    f,
-                    "value cannot be converted to {units} units: after conversion, {problem}"
-                )
+                write!(f, "value cannot be converted to {units} units: after conversion, {problem}")
             }
         }
     }

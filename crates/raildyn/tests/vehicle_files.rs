@@ -6,8 +6,7 @@ use std::path::PathBuf;
 use approx::assert_relative_eq;
 use raildyn::units::{Dimension, KILOGRAMS_PER_SLUG, METRES_PER_FOOT, UnitSystem, convert};
 use raildyn::vehicle::{
-    MAX_CONTACT_ANGLE, ModelKind, Problem, ProblemKind, TreadRadius, VehicleFileError, VehicleKey,
-    VehicleSpec,
+    MAX_CONTACT_ANGLE, ModelKind, Problem, ProblemKind, TreadRadius, VehicleFileError, VehicleKey, VehicleSpec,
 };
 
 /// Set to regenerate `vehicles/wickens-wheelset-si.toml` instead of checking it.
@@ -23,9 +22,7 @@ const SI_FILE_HEADER: &str = "\
 ";
 
 fn vehicle_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../vehicles")
-        .join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles").join(name)
 }
 
 fn read_vehicle_text(name: &str) -> String {
@@ -33,8 +30,7 @@ fn read_vehicle_text(name: &str) -> String {
 }
 
 fn wickens_wheelset() -> VehicleSpec {
-    VehicleSpec::from_file(vehicle_path("wickens-wheelset.toml"))
-        .expect("shipped wheelset is valid")
+    VehicleSpec::from_file(vehicle_path("wickens-wheelset.toml")).expect("shipped wheelset is valid")
 }
 
 fn wickens_bogie() -> VehicleSpec {
@@ -52,19 +48,14 @@ fn edit_keys(text: &str, edits: &[(&str, Option<&str>)]) -> String {
     let assigned_key = |line: &str| line.split_once('=').map(|(key, _)| key.trim().to_string());
     let mut lines: Vec<String> = Vec::new();
     for line in text.lines() {
-        match edits
-            .iter()
-            .find(|(key, _)| assigned_key(line).as_deref() == Some(key))
-        {
+        match edits.iter().find(|(key, _)| assigned_key(line).as_deref() == Some(key)) {
             Some((key, Some(value))) => lines.push(format!("{key} = {value}")),
             Some((_, None)) => {}
             None => lines.push(line.to_string()),
         }
     }
     for (key, value) in edits {
-        let present = text
-            .lines()
-            .any(|line| assigned_key(line).as_deref() == Some(key));
+        let present = text.lines().any(|line| assigned_key(line).as_deref() == Some(key));
         if let (Some(value), false) = (value, present) {
             lines.push(format!("{key} = {value}"));
         }
@@ -76,22 +67,14 @@ fn edit_keys(text: &str, edits: &[(&str, Option<&str>)]) -> String {
 fn problems_in(text: &str) -> VehicleFileError {
     let error = VehicleSpec::from_toml_str(text, "test.toml").expect_err("the file has a problem");
     assert!(!error.problems.is_empty());
-    assert_eq!(
-        error.to_string().lines().count(),
-        error.problems.len(),
-        "{error}"
-    );
+    assert_eq!(error.to_string().lines().count(), error.problems.len(), "{error}");
     error
 }
 
 /// The single problem in `text`, after checking it concerns `key`.
 fn only_problem(text: &str, key: &str) -> Problem {
     let error = problems_in(text);
-    assert_eq!(
-        error.problems.len(),
-        1,
-        "expected one problem, got:\n{error}"
-    );
+    assert_eq!(error.problems.len(), 1, "expected one problem, got:\n{error}");
     let problem = error.problems[0].clone();
     assert_eq!(problem.key, key, "{error}");
     problem
@@ -177,30 +160,15 @@ fn bogie_file_holds_the_papers_values() {
     let mu = 2.0 * bogie.creep_longitudinal() * l / (m * v0 * v0);
     let d = bogie.suspension_half_span();
     assert_relative_eq!(frame.bogie_mass() / m, 4.44, max_relative = 1e-3);
-    assert_relative_eq!(
-        frame.bogie_yaw_inertia() / (m * l * l),
-        10.67,
-        max_relative = 1e-3
-    );
-    assert_relative_eq!(
-        2.0 * bogie.k_longitudinal() * d * d / (m * v0 * v0),
-        0.470,
-        max_relative = 2e-3
-    );
-    assert_relative_eq!(
-        2.0 * bogie.k_lateral() * l * l / (m * v0 * v0),
-        0.278,
-        max_relative = 1e-3
-    );
+    assert_relative_eq!(frame.bogie_yaw_inertia() / (m * l * l), 10.67, max_relative = 1e-3);
+    assert_relative_eq!(2.0 * bogie.k_longitudinal() * d * d / (m * v0 * v0), 0.470, max_relative = 2e-3);
+    assert_relative_eq!(2.0 * bogie.k_lateral() * l * l / (m * v0 * v0), 0.278, max_relative = 1e-3);
     assert_relative_eq!(mu * (1.0 + beta * beta), 65.0, max_relative = 3e-3);
 }
 
 #[test]
 fn shipped_si_file_is_the_exact_conversion_of_the_imperial_file() {
-    let generated = format!(
-        "{SI_FILE_HEADER}\n{}",
-        wickens_wheelset().to_units(UnitSystem::Si).to_toml_string()
-    );
+    let generated = format!("{SI_FILE_HEADER}\n{}", wickens_wheelset().to_units(UnitSystem::Si).to_toml_string());
     let path = vehicle_path("wickens-wheelset-si.toml");
     if std::env::var_os(BLESS_VARIABLE).is_some() {
         std::fs::write(&path, &generated).expect("write the SI vehicle file");
@@ -212,8 +180,7 @@ fn shipped_si_file_is_the_exact_conversion_of_the_imperial_file() {
 #[test]
 fn si_and_imperial_files_agree_after_conversion() {
     let imperial = wickens_wheelset();
-    let si =
-        VehicleSpec::from_file(vehicle_path("wickens-wheelset-si.toml")).expect("valid SI file");
+    let si = VehicleSpec::from_file(vehicle_path("wickens-wheelset-si.toml")).expect("valid SI file");
     assert_eq!(si.units(), UnitSystem::Si);
     assert_eq!(si.model(), ModelKind::Wheelset);
     for (from, to) in [(&si, &imperial), (&imperial, &si)] {
@@ -229,26 +196,10 @@ fn si_and_imperial_files_agree_after_conversion() {
     // Independent spot checks of the SI values.
     assert_relative_eq!(si.reference_speed(), 30.48, max_relative = 1e-15);
     assert_relative_eq!(si.rolling_radius(), 0.5334, max_relative = 1e-15);
-    assert_relative_eq!(
-        si.wheelset_mass(),
-        90.0 * 14.593902937206364,
-        max_relative = 1e-15
-    );
-    assert_relative_eq!(
-        si.axle_load(),
-        9300.0 * 4.4482216152605,
-        max_relative = 1e-15
-    );
-    assert_relative_eq!(
-        si.k_lateral(),
-        5000.0 * 4.4482216152605 / 0.3048,
-        max_relative = 1e-15
-    );
-    assert_relative_eq!(
-        si.wheelset_yaw_inertia(),
-        360.0 * 14.593902937206364 * 0.3048 * 0.3048,
-        max_relative = 1e-15
-    );
+    assert_relative_eq!(si.wheelset_mass(), 90.0 * 14.593902937206364, max_relative = 1e-15);
+    assert_relative_eq!(si.axle_load(), 9300.0 * 4.4482216152605, max_relative = 1e-15);
+    assert_relative_eq!(si.k_lateral(), 5000.0 * 4.4482216152605 / 0.3048, max_relative = 1e-15);
+    assert_relative_eq!(si.wheelset_yaw_inertia(), 360.0 * 14.593902937206364 * 0.3048 * 0.3048, max_relative = 1e-15);
     assert_eq!(si.contact_angle(), 0.05, "angles do not change");
 }
 
@@ -257,26 +208,14 @@ fn bogie_converts_to_si_and_back() {
     let bogie = wickens_bogie();
     let si = bogie.to_units(UnitSystem::Si);
     let frame = si.bogie().expect("still a bogie");
-    assert_relative_eq!(
-        frame.bogie_mass(),
-        400.0 * KILOGRAMS_PER_SLUG,
-        max_relative = 1e-15
-    );
-    assert_relative_eq!(
-        frame.semi_wheelbase(),
-        4.25 * METRES_PER_FOOT,
-        max_relative = 1e-15
-    );
+    assert_relative_eq!(frame.bogie_mass(), 400.0 * KILOGRAMS_PER_SLUG, max_relative = 1e-15);
+    assert_relative_eq!(frame.semi_wheelbase(), 4.25 * METRES_PER_FOOT, max_relative = 1e-15);
     let back = si.to_units(UnitSystem::Imperial);
     for key in VehicleKey::ALL {
         let (a, b) = (back.value(key).unwrap(), bogie.value(key).unwrap());
         assert_relative_eq!(a, b, max_relative = 1e-15);
     }
-    assert_eq!(
-        bogie.to_units(UnitSystem::Imperial),
-        bogie,
-        "same system is the identity"
-    );
+    assert_eq!(bogie.to_units(UnitSystem::Imperial), bogie, "same system is the identity");
 }
 
 #[test]
@@ -289,30 +228,15 @@ fn conversion_factors_follow_the_definitions() {
     assert_eq!(imperial.si_factor(Dimension::Angle), 1.0);
     assert_eq!(imperial.si_factor(Dimension::Speed), 0.3048);
     let lbf_per_ft = 4.4482216152605 / 0.3048;
-    assert_relative_eq!(
-        imperial.si_factor(Dimension::Stiffness),
-        lbf_per_ft,
-        max_relative = 1e-15
-    );
-    assert_relative_eq!(
-        imperial.si_factor(Dimension::Damping),
-        lbf_per_ft,
-        max_relative = 1e-15
-    );
+    assert_relative_eq!(imperial.si_factor(Dimension::Stiffness), lbf_per_ft, max_relative = 1e-15);
+    assert_relative_eq!(imperial.si_factor(Dimension::Damping), lbf_per_ft, max_relative = 1e-15);
     assert_relative_eq!(
         imperial.si_factor(Dimension::MomentOfInertia),
         14.593902937206364 * 0.3048 * 0.3048,
         max_relative = 1e-15
     );
-    assert_eq!(
-        imperial.si_factor(Dimension::CreepCoefficient),
-        4.4482216152605
-    );
-    for dimension in [
-        Dimension::Length,
-        Dimension::Mass,
-        Dimension::MomentOfInertia,
-    ] {
+    assert_eq!(imperial.si_factor(Dimension::CreepCoefficient), 4.4482216152605);
+    for dimension in [Dimension::Length, Dimension::Mass, Dimension::MomentOfInertia] {
         assert_eq!(UnitSystem::Si.si_factor(dimension), 1.0);
         let there = convert(2.5, dimension, UnitSystem::Imperial, UnitSystem::Si);
         let back = convert(there, dimension, UnitSystem::Si, UnitSystem::Imperial);
@@ -327,22 +251,9 @@ fn keys_are_consistent() {
         assert_eq!(key as usize, index);
         assert_eq!(VehicleKey::from_name(key.name()), Some(key));
     }
-    let bogie_keys: Vec<_> = VehicleKey::ALL
-        .into_iter()
-        .filter(|key| key.is_bogie_key())
-        .collect();
-    assert_eq!(
-        bogie_keys,
-        [
-            VehicleKey::BogieMass,
-            VehicleKey::BogieYawInertia,
-            VehicleKey::SemiWheelbase
-        ]
-    );
-    let optional: Vec<_> = VehicleKey::ALL
-        .into_iter()
-        .filter(|key| key.is_optional())
-        .collect();
+    let bogie_keys: Vec<_> = VehicleKey::ALL.into_iter().filter(|key| key.is_bogie_key()).collect();
+    assert_eq!(bogie_keys, [VehicleKey::BogieMass, VehicleKey::BogieYawInertia, VehicleKey::SemiWheelbase]);
+    let optional: Vec<_> = VehicleKey::ALL.into_iter().filter(|key| key.is_optional()).collect();
     assert_eq!(optional, [VehicleKey::CLongitudinal, VehicleKey::CLateral]);
     assert_eq!(VehicleKey::KLateral.dimension(), Dimension::Stiffness);
     assert_eq!(VehicleKey::KLateral.symbol(), "k2");
@@ -350,11 +261,8 @@ fn keys_are_consistent() {
 
 #[test]
 fn to_toml_string_round_trips() {
-    let coned = VehicleSpec::from_toml_str(
-        &wheelset_text_with(&[("tread_radius", Some("\"inf\""))]),
-        "coned",
-    )
-    .expect("a coned wheelset is valid");
+    let coned = VehicleSpec::from_toml_str(&wheelset_text_with(&[("tread_radius", Some("\"inf\""))]), "coned")
+        .expect("a coned wheelset is valid");
     let specs = [
         wickens_wheelset(),
         wickens_bogie(),
@@ -364,8 +272,7 @@ fn to_toml_string_round_trips() {
     ];
     for spec in specs {
         let text = spec.to_toml_string();
-        let again = VehicleSpec::from_toml_str(&text, "round-trip")
-            .unwrap_or_else(|error| panic!("{error}\n{text}"));
+        let again = VehicleSpec::from_toml_str(&text, "round-trip").unwrap_or_else(|error| panic!("{error}\n{text}"));
         assert_eq!(again, spec, "{text}");
         assert_eq!(again.to_toml_string(), text);
     }
@@ -402,25 +309,12 @@ fn syntax_error_reports_line_and_column() {
     };
     assert_eq!(*line, Some(3));
     assert!(column.is_some());
-    assert!(
-        problem
-            .to_string()
-            .starts_with("TOML syntax error at line 3, column "),
-        "{problem}"
-    );
+    assert!(problem.to_string().starts_with("TOML syntax error at line 3, column "), "{problem}");
     let error = problems_in(text);
-    assert!(
-        error
-            .to_string()
-            .starts_with("test.toml: TOML syntax error at line 3"),
-        "{error}"
-    );
+    assert!(error.to_string().starts_with("test.toml: TOML syntax error at line 3"), "{error}");
     // Duplicate keys are a TOML error too.
     let text = wheelset_text_with(&[]) + "k_lateral = 1.0\n";
-    assert!(matches!(
-        only_problem(&text, "").kind,
-        ProblemKind::Syntax { .. }
-    ));
+    assert!(matches!(only_problem(&text, "").kind, ProblemKind::Syntax { .. }));
 }
 
 #[test]
@@ -437,38 +331,18 @@ fn unknown_keys_get_suggestions() {
     for (unknown, suggestion) in cases {
         let text = wheelset_text_with(&[]) + &format!("{unknown} = 1.0\n");
         let problem = only_problem(&text, unknown.trim_matches('"'));
-        assert_eq!(
-            problem.kind,
-            ProblemKind::UnknownKey {
-                suggestion: Some(suggestion.to_string())
-            }
-        );
-        assert!(
-            problem
-                .to_string()
-                .contains(&format!("unknown key; did you mean `{suggestion}`?")),
-            "{problem}"
-        );
+        assert_eq!(problem.kind, ProblemKind::UnknownKey { suggestion: Some(suggestion.to_string()) });
+        assert!(problem.to_string().contains(&format!("unknown key; did you mean `{suggestion}`?")), "{problem}");
     }
     let text = wheelset_text_with(&[]) + "colour = \"green\"\n";
     let problem = only_problem(&text, "colour");
     assert_eq!(problem.kind, ProblemKind::UnknownKey { suggestion: None });
-    assert!(
-        problem
-            .to_string()
-            .contains("the accepted keys are model, units, reference_speed"),
-        "{problem}"
-    );
+    assert!(problem.to_string().contains("the accepted keys are model, units, reference_speed"), "{problem}");
     // Tables and arrays are unknown keys too, and odd quoted keys stay on one line.
     let text = wheelset_text_with(&[]) + "\"two\\nlines\" = 1\n[extra]\nk = 1\n";
     let error = problems_in(&text);
     assert_eq!(error.problems.len(), 2, "{error}");
-    assert!(
-        error
-            .to_string()
-            .contains("test.toml: \"two\\nlines\": unknown key"),
-        "{error}"
-    );
+    assert!(error.to_string().contains("test.toml: \"two\\nlines\": unknown key"), "{error}");
     assert!(error.problems_for("extra").next().is_some());
 }
 
@@ -476,40 +350,22 @@ fn unknown_keys_get_suggestions() {
 fn missing_keys_are_reported() {
     let (kind, message) = only_problem_with(&[("k_lateral", None)], "k_lateral");
     assert!(matches!(kind, ProblemKind::MissingKey { .. }));
-    assert_eq!(
-        message,
-        "missing required key (k2, lateral suspension stiffness per side, in lbf/ft)"
-    );
+    assert_eq!(message, "missing required key (k2, lateral suspension stiffness per side, in lbf/ft)");
     let (_, message) = only_problem_with(&[("units", None)], "units");
-    assert_eq!(
-        message,
-        "missing required key (one of \"imperial\", \"si\")"
-    );
+    assert_eq!(message, "missing required key (one of \"imperial\", \"si\")");
     let (_, message) = only_problem_with(&[("model", None)], "model");
-    assert_eq!(
-        message,
-        "missing required key (one of \"wheelset\", \"bogie\")"
-    );
+    assert_eq!(message, "missing required key (one of \"wheelset\", \"bogie\")");
 }
 
 #[test]
 fn missing_bogie_keys_in_a_bogie_file() {
     let text = wheelset_text_with(&[("model", Some("\"bogie\""))]);
     let error = problems_in(&text);
-    let keys: Vec<_> = error
-        .problems
-        .iter()
-        .map(|problem| problem.key.as_str())
-        .collect();
+    let keys: Vec<_> = error.problems.iter().map(|problem| problem.key.as_str()).collect();
     assert_eq!(keys, ["bogie_mass", "bogie_yaw_inertia", "semi_wheelbase"]);
     for problem in &error.problems {
         assert!(matches!(problem.kind, ProblemKind::MissingKey { .. }));
-        assert!(
-            problem
-                .to_string()
-                .ends_with("; required when model = \"bogie\")"),
-            "{problem}"
-        );
+        assert!(problem.to_string().ends_with("; required when model = \"bogie\")"), "{problem}");
     }
 }
 
@@ -517,20 +373,14 @@ fn missing_bogie_keys_in_a_bogie_file() {
 fn bogie_key_in_a_wheelset_file() {
     let (kind, message) = only_problem_with(&[("semi_wheelbase", Some("4.25"))], "semi_wheelbase");
     assert_eq!(kind, ProblemKind::BogieKeyInWheelsetFile);
-    assert!(
-        message.contains("bogie key in a wheelset file"),
-        "{message}"
-    );
+    assert!(message.contains("bogie key in a wheelset file"), "{message}");
 }
 
 #[test]
 fn wrong_types_are_reported() {
     let (kind, message) = only_problem_with(&[("k_lateral", Some("\"5000\""))], "k_lateral");
     assert!(matches!(kind, ProblemKind::WrongType { .. }));
-    assert_eq!(
-        message,
-        "wrong type: expected a number, found the string \"5000\""
-    );
+    assert_eq!(message, "wrong type: expected a number, found the string \"5000\"");
     let (_, message) = only_problem_with(&[("axle_load", Some("[9300.0]"))], "axle_load");
     assert_eq!(message, "wrong type: expected a number, found an array");
     let (_, message) = only_problem_with(&[("units", Some("3"))], "units");
@@ -546,21 +396,10 @@ fn wrong_types_are_reported() {
 
 #[test]
 fn non_finite_values_are_reported() {
-    for (key, literal) in [
-        ("k_lateral", "nan"),
-        ("axle_load", "inf"),
-        ("c_lateral", "-inf"),
-        ("tread_radius", "nan"),
-    ] {
+    for (key, literal) in [("k_lateral", "nan"), ("axle_load", "inf"), ("c_lateral", "-inf"), ("tread_radius", "nan")] {
         let (kind, message) = only_problem_with(&[(key, Some(literal))], key);
-        assert!(
-            matches!(kind, ProblemKind::NonFinite { .. }),
-            "{key}: {kind:?}"
-        );
-        assert!(
-            message.starts_with("value must be a finite number, found "),
-            "{message}"
-        );
+        assert!(matches!(kind, ProblemKind::NonFinite { .. }), "{key}: {kind:?}");
+        assert!(message.starts_with("value must be a finite number, found "), "{message}");
     }
     // -inf is no coned wheel.
     let (_, message) = only_problem_with(&[("tread_radius", Some("-inf"))], "tread_radius");
@@ -579,14 +418,8 @@ fn non_positive_values_are_reported() {
         ("creep_lateral", "-0.0"),
     ] {
         let (kind, message) = only_problem_with(&[(key, Some(literal))], key);
-        assert!(
-            matches!(kind, ProblemKind::NotPositive { .. }),
-            "{key}: {kind:?}"
-        );
-        assert!(
-            message.starts_with("value must be positive, found "),
-            "{message}"
-        );
+        assert!(matches!(kind, ProblemKind::NotPositive { .. }), "{key}: {kind:?}");
+        assert!(message.starts_with("value must be positive, found "), "{message}");
     }
     let (_, message) = only_problem_with(&[("rolling_radius", Some("-1.75"))], "rolling_radius");
     assert_eq!(message, "value must be positive, found -1.75");
@@ -596,52 +429,25 @@ fn non_positive_values_are_reported() {
 fn negative_dampings_are_reported() {
     let (kind, message) = only_problem_with(&[("c_lateral", Some("-10.0"))], "c_lateral");
     assert_eq!(kind, ProblemKind::Negative { value: -10.0 });
-    assert_eq!(
-        message,
-        "value must not be negative (zero means no damping), found -10.0"
-    );
+    assert_eq!(message, "value must not be negative (zero means no damping), found -10.0");
 }
 
 #[test]
 fn unknown_units_and_models_are_reported() {
     let (kind, message) = only_problem_with(&[("units", Some("\"metric\""))], "units");
-    assert_eq!(
-        kind,
-        ProblemKind::UnknownUnits {
-            found: "metric".to_string()
-        }
-    );
+    assert_eq!(kind, ProblemKind::UnknownUnits { found: "metric".to_string() });
     assert!(message.contains("unknown units \"metric\""), "{message}");
-    assert!(
-        message.contains("\"imperial\" (ft, slug, lbf, s), \"si\" (m, kg, N, s)"),
-        "{message}"
-    );
+    assert!(message.contains("\"imperial\" (ft, slug, lbf, s), \"si\" (m, kg, N, s)"), "{message}");
     let (kind, message) = only_problem_with(&[("model", Some("\"trolley\""))], "model");
-    assert_eq!(
-        kind,
-        ProblemKind::UnknownModel {
-            found: "trolley".to_string()
-        }
-    );
-    assert_eq!(
-        message,
-        "unknown model \"trolley\"; accepted: \"wheelset\", \"bogie\""
-    );
+    assert_eq!(kind, ProblemKind::UnknownModel { found: "trolley".to_string() });
+    assert_eq!(message, "unknown model \"trolley\"; accepted: \"wheelset\", \"bogie\"");
 }
 
 #[test]
 fn tread_radius_equal_to_rail_head_radius() {
     let (kind, message) = only_problem_with(&[("tread_radius", Some("0.690"))], "tread_radius");
-    assert!(
-        matches!(kind, ProblemKind::TreadRadiusEqualsRailHead { radius, unit: "ft" } if radius == 0.690)
-    );
-    for part in [
-        "R equals rail head radius R' (0.69 ft)",
-        "eq. (3)",
-        "eq. (5)",
-        "become infinite",
-        "R > R'",
-    ] {
+    assert!(matches!(kind, ProblemKind::TreadRadiusEqualsRailHead { radius, unit: "ft" } if radius == 0.690));
+    for part in ["R equals rail head radius R' (0.69 ft)", "eq. (3)", "eq. (5)", "become infinite", "R > R'"] {
         assert!(message.contains(part), "{part:?} not in {message}");
     }
 }
@@ -650,11 +456,7 @@ fn tread_radius_equal_to_rail_head_radius() {
 fn tread_radius_smaller_than_rail_head_radius() {
     let (kind, message) = only_problem_with(&[("tread_radius", Some("0.5"))], "tread_radius");
     assert!(matches!(kind, ProblemKind::TreadRadiusBelowRailHead { .. }));
-    for part in [
-        "R = 0.5 ft is smaller than rail head radius R' = 0.69 ft",
-        "R > R'",
-        "negative",
-    ] {
+    for part in ["R = 0.5 ft is smaller than rail head radius R' = 0.69 ft", "R > R'", "negative"] {
         assert!(message.contains(part), "{part:?} not in {message}");
     }
 }
@@ -664,10 +466,7 @@ fn contact_angle_must_be_small() {
     // Three degrees written as 3.0 instead of 0.052 rad.
     let (kind, message) = only_problem_with(&[("contact_angle", Some("3.0"))], "contact_angle");
     assert_eq!(kind, ProblemKind::ContactAngleNotSmall { value: 3.0 });
-    assert!(
-        message.starts_with("contact angle must be a small angle (theory assumes δ0 small)"),
-        "{message}"
-    );
+    assert!(message.starts_with("contact angle must be a small angle (theory assumes δ0 small)"), "{message}");
     // The limit itself is accepted.
     let text = wheelset_text_with(&[("contact_angle", Some(&format!("{MAX_CONTACT_ANGLE:?}")))]);
     assert!(VehicleSpec::from_toml_str(&text, "limit").is_ok());
@@ -678,61 +477,32 @@ fn bogie_mass_and_inertia_include_the_wheelsets() {
     let bogie_text = read_vehicle_text("wickens-bogie.toml");
     let text = edit_keys(&bogie_text, &[("bogie_mass", Some("100.0"))]);
     let problem = only_problem(&text, "bogie_mass");
-    assert!(matches!(
-        problem.kind,
-        ProblemKind::BogieLighterThanWheelsets { .. }
-    ));
+    assert!(matches!(problem.kind, ProblemKind::BogieLighterThanWheelsets { .. }));
     assert!(
-        problem.to_string().contains(
-            "γm = 100.0 slug is less than the mass of its two wheelsets, 2m = 180.0 slug"
-        ),
+        problem.to_string().contains("γm = 100.0 slug is less than the mass of its two wheelsets, 2m = 180.0 slug"),
         "{problem}"
     );
     // 2 (C + m (beta l)^2) = 2 (360 + 90 * 4.25^2) = 3971.25 slug ft^2.
     let text = edit_keys(&bogie_text, &[("bogie_yaw_inertia", Some("3000.0"))]);
     let problem = only_problem(&text, "bogie_yaw_inertia");
-    assert!(matches!(
-        problem.kind,
-        ProblemKind::BogieYawInertiaTooSmall { .. }
-    ));
-    assert!(
-        problem
-            .to_string()
-            .contains("2(C + m(βl)²) = 3971.25 slug ft^2"),
-        "{problem}"
-    );
+    assert!(matches!(problem.kind, ProblemKind::BogieYawInertiaTooSmall { .. }));
+    assert!(problem.to_string().contains("2(C + m(βl)²) = 3971.25 slug ft^2"), "{problem}");
 }
 
 #[test]
 fn values_must_survive_conversion_to_the_other_units() {
     // 1e308 slug overflows to infinity in kg.
     let (kind, message) = only_problem_with(&[("wheelset_mass", Some("1e308"))], "wheelset_mass");
+    assert!(matches!(kind, ProblemKind::NotRepresentable { units: UnitSystem::Si, .. }), "{kind:?}");
     assert!(
-        matches!(
-            kind,
-            ProblemKind::NotRepresentable {
-                units: UnitSystem::Si,
-                ..
-            }
-        ),
-        "{kind:?}"
-    );
-    assert!(
-        message.starts_with(
-            "value cannot be converted to si units: after conversion, value must be a finite number"
-        ),
+        message.starts_with("value cannot be converted to si units: after conversion, value must be a finite number"),
         "{message}"
     );
     // The smallest subnormal kilogram underflows to zero slug.
-    let si_text = edit_keys(
-        &read_vehicle_text("wickens-wheelset-si.toml"),
-        &[("wheelset_mass", Some("5e-324"))],
-    );
+    let si_text = edit_keys(&read_vehicle_text("wickens-wheelset-si.toml"), &[("wheelset_mass", Some("5e-324"))]);
     let problem = only_problem(&si_text, "wheelset_mass");
     assert!(
-        problem
-            .to_string()
-            .contains("converted to imperial units: after conversion, value must be positive"),
+        problem.to_string().contains("converted to imperial units: after conversion, value must be positive"),
         "{problem}"
     );
 }
@@ -741,16 +511,8 @@ fn values_must_survive_conversion_to_the_other_units() {
 fn unreadable_file() {
     let error = VehicleSpec::from_file("/nonexistent/vehicle.toml").expect_err("no such file");
     assert_eq!(error.file, "/nonexistent/vehicle.toml");
-    assert!(matches!(
-        error.problems[0].kind,
-        ProblemKind::Unreadable { .. }
-    ));
-    assert!(
-        error
-            .to_string()
-            .starts_with("/nonexistent/vehicle.toml: cannot read the file: "),
-        "{error}"
-    );
+    assert!(matches!(error.problems[0].kind, ProblemKind::Unreadable { .. }));
+    assert!(error.to_string().starts_with("/nonexistent/vehicle.toml: cannot read the file: "), "{error}");
 }
 
 #[test]
@@ -793,20 +555,14 @@ bogie_mass = 400.0
     let lines: Vec<&str> = rendered.lines().collect();
     assert_eq!(lines.len(), expected_lines.len(), "{rendered}");
     for (line, expected) in lines.iter().zip(expected_lines) {
-        assert!(
-            line.starts_with(expected),
-            "{line:?} does not start with {expected:?}"
-        );
+        assert!(line.starts_with(expected), "{line:?} does not start with {expected:?}");
     }
     // With the units fixed, the values in that message carry them.
     let fixed_units = text.replace("furlongs", "imperial");
     let error = VehicleSpec::from_toml_str(&fixed_units, "broken.toml").expect_err("many problems");
     assert_eq!(error.problems.len(), expected_lines.len() - 1);
     let last = error.problems.last().expect("problems").to_string();
-    assert!(
-        last.contains("R = 0.5 ft is smaller than rail head radius R' = 0.69 ft"),
-        "{last}"
-    );
+    assert!(last.contains("R = 0.5 ft is smaller than rail head radius R' = 0.69 ft"), "{last}");
 }
 
 /// A 64-bit linear congruential generator (Knuth's MMIX constants), enough
@@ -815,10 +571,7 @@ struct Lcg(u64);
 
 impl Lcg {
     fn next(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         self.0 >> 33 // the high bits are the random ones
     }
 
@@ -842,11 +595,7 @@ fn check_arbitrary_input(text: &str) {
         }
         Err(error) => {
             assert!(!error.problems.is_empty());
-            assert_eq!(
-                error.to_string().lines().count(),
-                error.problems.len(),
-                "{error}"
-            );
+            assert_eq!(error.to_string().lines().count(), error.problems.len(), "{error}");
         }
     }
 }
