@@ -138,11 +138,7 @@ pub type PolyMatrix = Matrix<Poly>;
 impl<T: Ring> Matrix<T> {
     /// The zero matrix.
     pub fn zeros(rows: usize, cols: usize) -> Matrix<T> {
-        Matrix {
-            rows,
-            cols,
-            data: vec![T::zero(); rows * cols],
-        }
+        Matrix { rows, cols, data: vec![T::zero(); rows * cols] }
     }
 
     /// The identity matrix.
@@ -161,11 +157,7 @@ impl<T: Ring> Matrix<T> {
             return Err(AlgebraError::Shape("rows of different lengths".into()));
         }
         let n = rows.len();
-        Ok(Matrix {
-            rows: n,
-            cols,
-            data: rows.into_iter().flatten().collect(),
-        })
+        Ok(Matrix { rows: n, cols, data: rows.into_iter().flatten().collect() })
     }
 
     /// Number of rows.
@@ -190,21 +182,13 @@ impl<T: Ring> Matrix<T> {
 
     /// Applies `f` to every entry.
     pub fn map<U: Ring>(&self, f: impl Fn(&T) -> U) -> Matrix<U> {
-        Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data: self.data.iter().map(f).collect(),
-        }
+        Matrix { rows: self.rows, cols: self.cols, data: self.data.iter().map(f).collect() }
     }
 
     /// Applies a fallible `f` to every entry.
     pub fn try_map<U: Ring, E>(&self, f: impl Fn(&T) -> Result<U, E>) -> Result<Matrix<U>, E> {
         let data = self.data.iter().map(f).collect::<Result<Vec<U>, E>>()?;
-        Ok(Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data,
-        })
+        Ok(Matrix { rows: self.rows, cols: self.cols, data })
     }
 
     /// Matrix product; an error when the shapes do not fit.
@@ -234,21 +218,10 @@ impl<T: Ring> Matrix<T> {
     /// Entry-wise sum; an error when the shapes differ.
     pub fn add(&self, other: &Matrix<T>) -> Result<Matrix<T>, AlgebraError> {
         if (self.rows, self.cols) != (other.rows, other.cols) {
-            return Err(AlgebraError::Shape(
-                "cannot add matrices of different shapes".into(),
-            ));
+            return Err(AlgebraError::Shape("cannot add matrices of different shapes".into()));
         }
-        let data = self
-            .data
-            .iter()
-            .zip(&other.data)
-            .map(|(a, b)| a.add(b))
-            .collect();
-        Ok(Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data,
-        })
+        let data = self.data.iter().zip(&other.data).map(|(a, b)| a.add(b)).collect();
+        Ok(Matrix { rows: self.rows, cols: self.cols, data })
     }
 
     /// The transpose.
@@ -283,10 +256,7 @@ impl<T: Ring> Matrix<T> {
 
     fn require_square(&self) -> Result<usize, AlgebraError> {
         if self.rows != self.cols {
-            return Err(AlgebraError::Shape(format!(
-                "determinant of a non-square {}×{} matrix",
-                self.rows, self.cols
-            )));
+            return Err(AlgebraError::Shape(format!("determinant of a non-square {}×{} matrix", self.rows, self.cols)));
         }
         Ok(self.rows)
     }
@@ -294,11 +264,7 @@ impl<T: Ring> Matrix<T> {
     /// The determinant, by the method suited to the matrix's structure (see the module doc).
     pub fn det(&self) -> Result<T, AlgebraError> {
         let n = self.require_square()?;
-        if n <= 16 && (n <= 4 || self.density() <= 0.5) {
-            self.det_minors()
-        } else {
-            self.det_berkowitz()
-        }
+        if n <= 16 && (n <= 4 || self.density() <= 0.5) { self.det_minors() } else { self.det_berkowitz() }
     }
 
     /// Determinant by Laplace expansion with memoised minors.
@@ -308,9 +274,7 @@ impl<T: Ring> Matrix<T> {
             return Ok(T::one());
         }
         if n > 16 {
-            return Err(AlgebraError::Shape(
-                "expansion by minors is limited to 16×16".into(),
-            ));
+            return Err(AlgebraError::Shape("expansion by minors is limited to 16×16".into()));
         }
         let mut memo: HashMap<u32, T> = HashMap::new();
         Ok(self.minor(0, (1u32 << n) - 1, &mut memo))
@@ -335,11 +299,7 @@ impl<T: Ring> Matrix<T> {
                 let sub = self.minor(row + 1, columns & !(1 << j), memo);
                 if !sub.is_zero() {
                     let product = entry.mul(&sub);
-                    acc = if position % 2 == 0 {
-                        acc.add(&product)
-                    } else {
-                        acc.sub(&product)
-                    };
+                    acc = if position % 2 == 0 { acc.add(&product) } else { acc.sub(&product) };
                 }
             }
             position += 1;
@@ -373,11 +333,7 @@ impl<T: Ring> Matrix<T> {
             for k in 0..r {
                 let rw = (0..r).fold(T::zero(), |acc, i| {
                     let a = self.get(r, i);
-                    if a.is_zero() || w[i].is_zero() {
-                        acc
-                    } else {
-                        acc.add(&a.mul(&w[i]))
-                    }
+                    if a.is_zero() || w[i].is_zero() { acc } else { acc.add(&a.mul(&w[i])) }
                 });
                 toeplitz.push(rw.neg());
                 if k + 1 < r {
@@ -385,11 +341,7 @@ impl<T: Ring> Matrix<T> {
                         .map(|i| {
                             (0..r).fold(T::zero(), |acc, j| {
                                 let a = self.get(i, j);
-                                if a.is_zero() || w[j].is_zero() {
-                                    acc
-                                } else {
-                                    acc.add(&a.mul(&w[j]))
-                                }
+                                if a.is_zero() || w[j].is_zero() { acc } else { acc.add(&a.mul(&w[j])) }
                             })
                         })
                         .collect();
@@ -398,16 +350,10 @@ impl<T: Ring> Matrix<T> {
             // new[i] = Σ_j toeplitz[i − j] · vect[j]
             let next: Vec<T> = (0..r + 2)
                 .map(|i| {
-                    (0..vect.len())
-                        .filter(|&j| j <= i)
-                        .fold(T::zero(), |acc, j| {
-                            let t = &toeplitz[i - j];
-                            if t.is_zero() || vect[j].is_zero() {
-                                acc
-                            } else {
-                                acc.add(&t.mul(&vect[j]))
-                            }
-                        })
+                    (0..vect.len()).filter(|&j| j <= i).fold(T::zero(), |acc, j| {
+                        let t = &toeplitz[i - j];
+                        if t.is_zero() || vect[j].is_zero() { acc } else { acc.add(&t.mul(&vect[j])) }
+                    })
                 })
                 .collect();
             vect = next;
@@ -421,9 +367,7 @@ impl<T: Ring> Matrix<T> {
         if n == 0 {
             return Ok(T::one());
         }
-        let mut a: Vec<Vec<T>> = (0..n)
-            .map(|i| (0..n).map(|j| self.get(i, j).clone()).collect())
-            .collect();
+        let mut a: Vec<Vec<T>> = (0..n).map(|i| (0..n).map(|j| self.get(i, j).clone()).collect()).collect();
         let mut previous = T::one();
         let mut negate = false;
         for k in 0..n - 1 {
@@ -453,9 +397,7 @@ impl<T: Ring> Matrix<T> {
 impl<T: fmt::Display> fmt::Display for Matrix<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for i in 0..self.rows {
-            let row: Vec<String> = (0..self.cols)
-                .map(|j| self.data[i * self.cols + j].to_string())
-                .collect();
+            let row: Vec<String> = (0..self.cols).map(|j| self.data[i * self.cols + j].to_string()).collect();
             writeln!(f, "[{}]", row.join(", "))?;
         }
         Ok(())

@@ -58,9 +58,7 @@ fn lex(text: &str) -> Result<Lexer, ParseError> {
         let column = i + 1;
         if c.is_whitespace() {
             i += 1;
-        } else if c.is_ascii_digit()
-            || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
-        {
+        } else if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())) {
             let start = i;
             while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
                 i += 1;
@@ -79,10 +77,7 @@ fn lex(text: &str) -> Result<Lexer, ParseError> {
             }
             let literal: String = chars[start..i].iter().collect();
             let value = Rational::from_decimal_str(&literal.replace("e+", "e").replace("E+", "e"))
-                .ok_or_else(|| ParseError {
-                    column,
-                    reason: format!("malformed number `{literal}`"),
-                })?;
+                .ok_or_else(|| ParseError { column, reason: format!("malformed number `{literal}`") })?;
             tokens.push((Token::Number(value), column));
         } else if c.is_ascii_alphabetic() || c == '_' {
             let start = i;
@@ -94,10 +89,7 @@ fn lex(text: &str) -> Result<Lexer, ParseError> {
             tokens.push((Token::Op(c), column));
             i += 1;
         } else {
-            return Err(ParseError {
-                column,
-                reason: format!("unexpected character `{c}`"),
-            });
+            return Err(ParseError { column, reason: format!("unexpected character `{c}`") });
         }
     }
     tokens.push((Token::End, chars.len() + 1));
@@ -124,10 +116,7 @@ impl Parser {
         t
     }
     fn error(&self, reason: impl Into<String>) -> ParseError {
-        ParseError {
-            column: self.column(),
-            reason: reason.into(),
-        }
+        ParseError { column: self.column(), reason: reason.into() }
     }
     fn describe(t: &Token) -> String {
         match t {
@@ -157,10 +146,7 @@ impl Parser {
             acc = if c == '*' {
                 &acc * &rhs
             } else {
-                acc.checked_div(&rhs).map_err(|_| ParseError {
-                    column,
-                    reason: "division by zero".into(),
-                })?
+                acc.checked_div(&rhs).map_err(|_| ParseError { column, reason: "division by zero".into() })?
             };
         }
         Ok(acc)
@@ -192,23 +178,13 @@ impl Parser {
             Token::Number(n) if n.is_integer() => {
                 let value = n.to_f64();
                 if value.abs() > 1000.0 {
-                    return Err(ParseError {
-                        column,
-                        reason: "exponent too large (at most 1000)".into(),
-                    });
+                    return Err(ParseError { column, reason: "exponent too large (at most 1000)".into() });
                 }
-                Ok(if negative {
-                    -(value as i32)
-                } else {
-                    value as i32
-                })
+                Ok(if negative { -(value as i32) } else { value as i32 })
             }
             other => Err(ParseError {
                 column,
-                reason: format!(
-                    "expected an integer exponent, found {}",
-                    Parser::describe(&other)
-                ),
+                reason: format!("expected an integer exponent, found {}", Parser::describe(&other)),
             }),
         }
     }
@@ -228,10 +204,7 @@ impl Parser {
         } else {
             self.integer_exponent()?
         };
-        base.pow(exponent).map_err(|_| ParseError {
-            column,
-            reason: "negative power of zero".into(),
-        })
+        base.pow(exponent).map_err(|_| ParseError { column, reason: "negative power of zero".into() })
     }
 
     fn expect(&mut self, c: char) -> Result<(), ParseError> {
@@ -239,10 +212,7 @@ impl Parser {
             self.advance();
             Ok(())
         } else {
-            Err(self.error(format!(
-                "expected `{c}`, found {}",
-                Parser::describe(self.peek())
-            )))
+            Err(self.error(format!("expected `{c}`, found {}", Parser::describe(self.peek()))))
         }
     }
 
@@ -251,10 +221,8 @@ impl Parser {
         match self.advance() {
             Token::Number(n) => Ok(RatFunc::constant(n)),
             Token::Ident(name) => {
-                let v = Var::try_new(&name).ok_or_else(|| ParseError {
-                    column,
-                    reason: format!("invalid name `{name}`"),
-                })?;
+                let v = Var::try_new(&name)
+                    .ok_or_else(|| ParseError { column, reason: format!("invalid name `{name}`") })?;
                 Ok(RatFunc::from_poly(Poly::var(v)))
             }
             Token::Op('(') => {
@@ -267,10 +235,7 @@ impl Parser {
             }
             other => Err(ParseError {
                 column,
-                reason: format!(
-                    "expected a number, a name or `(`, found {}",
-                    Parser::describe(&other)
-                ),
+                reason: format!("expected a number, a name or `(`, found {}", Parser::describe(&other)),
             }),
         }
     }
@@ -279,10 +244,7 @@ impl Parser {
 /// Parses an expression into a rational function.
 pub fn parse(text: &str) -> Result<RatFunc, ParseError> {
     let lexer = lex(text)?;
-    let mut parser = Parser {
-        tokens: lexer.tokens,
-        at: 0,
-    };
+    let mut parser = Parser { tokens: lexer.tokens, at: 0 };
     if *parser.peek() == Token::End {
         return Err(parser.error("empty expression"));
     }
@@ -290,20 +252,19 @@ pub fn parse(text: &str) -> Result<RatFunc, ParseError> {
     match parser.peek() {
         Token::End => Ok(value),
         Token::Op(')') => Err(parser.error("unmatched `)`")),
-        other => Err(parser.error(format!(
-            "expected an operator, found {} (write products with `*`)",
-            Parser::describe(other)
-        ))),
+        other => {
+            Err(parser
+                .error(format!("expected an operator, found {} (write products with `*`)", Parser::describe(other))))
+        }
     }
 }
 
 /// Parses an expression that must be a polynomial.
 pub fn parse_poly(text: &str) -> Result<Poly, ParseError> {
     let r = parse(text)?;
-    r.as_poly().cloned().ok_or_else(|| ParseError {
-        column: 1,
-        reason: format!("`{text}` is a rational function, not a polynomial"),
-    })
+    r.as_poly()
+        .cloned()
+        .ok_or_else(|| ParseError { column: 1, reason: format!("`{text}` is a rational function, not a polynomial") })
 }
 
 #[cfg(test)]
@@ -330,10 +291,7 @@ mod tests {
         let e = parse("(a + b").unwrap_err();
         assert!(e.reason.contains("expected `)`"), "{e}");
         let e = parse("a $ b").unwrap_err();
-        assert_eq!(
-            (e.column, e.reason.as_str()),
-            (3, "unexpected character `$`")
-        );
+        assert_eq!((e.column, e.reason.as_str()), (3, "unexpected character `$`"));
         let e = parse("x/(y - y)").unwrap_err();
         assert_eq!(e.reason, "division by zero");
         let e = parse("x^1.5").unwrap_err();

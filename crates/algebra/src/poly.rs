@@ -31,17 +31,12 @@ impl Monomial {
         if exponent == 0 {
             return Monomial::one();
         }
-        Monomial {
-            factors: vec![(var, exponent)],
-            degree: exponent,
-        }
+        Monomial { factors: vec![(var, exponent)], degree: exponent }
     }
 
     /// Builds a monomial from any list of factors (repeats are multiplied).
     pub fn from_factors(factors: &[(Var, u32)]) -> Monomial {
-        factors
-            .iter()
-            .fold(Monomial::one(), |m, &(v, e)| m.mul(&Monomial::power(v, e)))
+        factors.iter().fold(Monomial::one(), |m, &(v, e)| m.mul(&Monomial::power(v, e)))
     }
 
     /// `(variable, exponent)` pairs in handle order.
@@ -56,10 +51,7 @@ impl Monomial {
 
     /// Exponent of `var`.
     pub fn exponent(&self, var: Var) -> u32 {
-        self.factors
-            .binary_search_by(|(v, _)| v.cmp(&var))
-            .map(|i| self.factors[i].1)
-            .unwrap_or(0)
+        self.factors.binary_search_by(|(v, _)| v.cmp(&var)).map(|i| self.factors[i].1).unwrap_or(0)
     }
 
     /// True for the monomial `1`.
@@ -97,10 +89,7 @@ impl Monomial {
         }
         factors.extend_from_slice(&self.factors[i..]);
         factors.extend_from_slice(&other.factors[j..]);
-        Monomial {
-            factors,
-            degree: self.degree + other.degree,
-        }
+        Monomial { factors, degree: self.degree + other.degree }
     }
 
     /// `self / other` when `other` divides `self`.
@@ -126,10 +115,7 @@ impl Monomial {
         if j < other.factors.len() {
             return None;
         }
-        Some(Monomial {
-            factors,
-            degree: self.degree - other.degree,
-        })
+        Some(Monomial { factors, degree: self.degree - other.degree })
     }
 
     /// Greatest common divisor of two monomials.
@@ -152,19 +138,8 @@ impl Monomial {
         if e == 0 {
             return (self.clone(), 0);
         }
-        let factors: Vec<(Var, u32)> = self
-            .factors
-            .iter()
-            .copied()
-            .filter(|f| f.0 != var)
-            .collect();
-        (
-            Monomial {
-                factors,
-                degree: self.degree - e,
-            },
-            e,
-        )
+        let factors: Vec<(Var, u32)> = self.factors.iter().copied().filter(|f| f.0 != var).collect();
+        (Monomial { factors, degree: self.degree - e }, e)
     }
 
     /// Factors sorted by variable name: the order used for printing.
@@ -238,18 +213,9 @@ impl fmt::Display for AlgebraError {
             }
             AlgebraError::NotExact { dividend, divisor } => {
                 let short = |s: &str| {
-                    if s.len() > 80 {
-                        format!("{}…", &s[..80])
-                    } else {
-                        s.to_owned()
-                    }
+                    if s.len() > 80 { format!("{}…", &s[..80]) } else { s.to_owned() }
                 };
-                write!(
-                    f,
-                    "`{}` is not divisible by `{}`",
-                    short(dividend),
-                    short(divisor)
-                )
+                write!(f, "`{}` is not divisible by `{}`", short(dividend), short(divisor))
             }
             AlgebraError::Unbound(v) => write!(f, "variable `{v}` has no value"),
             AlgebraError::NegativePower(what) => write!(f, "negative power of {what}"),
@@ -332,13 +298,7 @@ impl Poly {
 
     /// The constant `c`.
     pub fn constant(c: Rational) -> Poly {
-        if c.is_zero() {
-            Poly::zero()
-        } else {
-            Poly {
-                terms: vec![(Monomial::one(), c)],
-            }
-        }
+        if c.is_zero() { Poly::zero() } else { Poly { terms: vec![(Monomial::one(), c)] } }
     }
 
     /// The integer constant `n`.
@@ -348,9 +308,7 @@ impl Poly {
 
     /// The polynomial `var`.
     pub fn var(var: Var) -> Poly {
-        Poly {
-            terms: vec![(Monomial::power(var, 1), Rational::ONE)],
-        }
+        Poly { terms: vec![(Monomial::power(var, 1), Rational::ONE)] }
     }
 
     /// The polynomial named `name` (see [`Var::new`]).
@@ -360,13 +318,7 @@ impl Poly {
 
     /// `c * m`.
     pub fn term(m: Monomial, c: Rational) -> Poly {
-        if c.is_zero() {
-            Poly::zero()
-        } else {
-            Poly {
-                terms: vec![(m, c)],
-            }
-        }
+        if c.is_zero() { Poly::zero() } else { Poly { terms: vec![(m, c)] } }
     }
 
     /// Sum of arbitrary terms (merged and put in canonical form).
@@ -425,9 +377,7 @@ impl Poly {
         if c.is_zero() {
             return Poly::zero();
         }
-        Poly {
-            terms: self.terms.iter().map(|(m, d)| (m.clone(), d * c)).collect(),
-        }
+        Poly { terms: self.terms.iter().map(|(m, d)| (m.clone(), d * c)).collect() }
     }
 
     /// Multiplies by `c * m` (order is preserved: the monomial order is multiplicative).
@@ -435,9 +385,7 @@ impl Poly {
         if c.is_zero() {
             return Poly::zero();
         }
-        Poly {
-            terms: self.terms.iter().map(|(n, d)| (n.mul(m), d * c)).collect(),
-        }
+        Poly { terms: self.terms.iter().map(|(n, d)| (n.mul(m), d * c)).collect() }
     }
 
     /// `self^e`.
@@ -464,10 +412,7 @@ impl Poly {
             let inv = c.recip().ok_or(AlgebraError::DivisionByZero)?;
             return Ok(self.scale(&inv));
         }
-        let not_exact = || AlgebraError::NotExact {
-            dividend: self.to_string(),
-            divisor: divisor.to_string(),
-        };
+        let not_exact = || AlgebraError::NotExact { dividend: self.to_string(), divisor: divisor.to_string() };
         if divisor.terms.len() == 1 {
             let inv = lc.recip().ok_or(AlgebraError::DivisionByZero)?;
             let mut terms = Vec::with_capacity(self.terms.len());
@@ -524,12 +469,7 @@ impl Poly {
     pub fn derivative(&self, var: Var) -> Poly {
         Poly::from_terms(self.terms.iter().filter_map(|(m, c)| {
             let (rest, e) = m.split_off(var);
-            (e > 0).then(|| {
-                (
-                    rest.mul(&Monomial::power(var, e - 1)),
-                    c * &Rational::integer(e as i64),
-                )
-            })
+            (e > 0).then(|| (rest.mul(&Monomial::power(var, e - 1)), c * &Rational::integer(e as i64)))
         }))
     }
 
@@ -572,9 +512,7 @@ impl Poly {
             let mut t = c.clone();
             for &(v, e) in m.factors() {
                 let x = value(v).ok_or_else(|| AlgebraError::Unbound(v.name().to_owned()))?;
-                t = &t
-                    * &x.pow(e as i32)
-                        .ok_or_else(|| AlgebraError::NegativePower(v.name().to_owned()))?;
+                t = &t * &x.pow(e as i32).ok_or_else(|| AlgebraError::NegativePower(v.name().to_owned()))?;
             }
             sum = &sum + &t;
         }
@@ -612,11 +550,7 @@ impl Poly {
 
     /// Variables that occur, sorted by name.
     pub fn variables(&self) -> Vec<Var> {
-        let mut vars: Vec<Var> = self
-            .terms
-            .iter()
-            .flat_map(|t| t.0.factors().iter().map(|f| f.0))
-            .collect();
+        let mut vars: Vec<Var> = self.terms.iter().flat_map(|t| t.0.factors().iter().map(|f| f.0)).collect();
         vars.sort();
         vars.dedup();
         vars.sort_by(|a, b| a.name().cmp(b.name()));
@@ -651,11 +585,7 @@ impl Poly {
     /// Terms sorted for printing: by total degree, then by variable names.
     pub fn terms_for_display(&self) -> Vec<(Vec<(Var, u32)>, &Rational)> {
         type Keyed<'a> = (Vec<(Var, u32)>, u32, &'a Rational);
-        let mut terms: Vec<Keyed> = self
-            .terms
-            .iter()
-            .map(|(m, c)| (m.factors_by_name(), m.degree(), c))
-            .collect();
+        let mut terms: Vec<Keyed> = self.terms.iter().map(|(m, c)| (m.factors_by_name(), m.degree(), c)).collect();
         terms.sort_by(|a, b| {
             b.1.cmp(&a.1).then_with(|| {
                 for (x, y) in a.0.iter().zip(&b.0) {
@@ -677,27 +607,21 @@ impl Poly {
 impl Add for &Poly {
     type Output = Poly;
     fn add(self, other: &Poly) -> Poly {
-        Poly {
-            terms: merge(self.terms.clone(), other.terms.clone()),
-        }
+        Poly { terms: merge(self.terms.clone(), other.terms.clone()) }
     }
 }
 
 impl Sub for &Poly {
     type Output = Poly;
     fn sub(self, other: &Poly) -> Poly {
-        Poly {
-            terms: merge(self.terms.clone(), (-other).terms),
-        }
+        Poly { terms: merge(self.terms.clone(), (-other).terms) }
     }
 }
 
 impl Neg for &Poly {
     type Output = Poly;
     fn neg(self) -> Poly {
-        Poly {
-            terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect(),
-        }
+        Poly { terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect() }
     }
 }
 
@@ -707,24 +631,13 @@ impl Mul for &Poly {
         if self.is_zero() || other.is_zero() {
             return Poly::zero();
         }
-        let (small, large) = if self.len() <= other.len() {
-            (self, other)
-        } else {
-            (other, self)
-        };
+        let (small, large) = if self.len() <= other.len() { (self, other) } else { (other, self) };
         if small.len() <= 32 {
             // Each shifted copy of `large` stays sorted; merging them is linear per copy.
-            let parts = small
-                .terms
-                .iter()
-                .map(|(m, c)| large.mul_term(m, c).terms)
-                .collect();
-            Poly {
-                terms: merge_all(parts),
-            }
+            let parts = small.terms.iter().map(|(m, c)| large.mul_term(m, c).terms).collect();
+            Poly { terms: merge_all(parts) }
         } else {
-            let mut map: HashMap<Monomial, Rational> =
-                HashMap::with_capacity(small.len() * large.len() / 4);
+            let mut map: HashMap<Monomial, Rational> = HashMap::with_capacity(small.len() * large.len() / 4);
             for (m, c) in &small.terms {
                 for (n, d) in &large.terms {
                     let e = map.entry(m.mul(n)).or_insert(Rational::ZERO);

@@ -30,11 +30,7 @@ pub fn poly_to_text(p: &Poly) -> String {
             parts.push(magnitude.to_string());
         }
         for (v, e) in factors {
-            parts.push(if e == 1 {
-                v.name().to_owned()
-            } else {
-                format!("{}^{e}", v.name())
-            });
+            parts.push(if e == 1 { v.name().to_owned() } else { format!("{}^{e}", v.name()) });
         }
         out.push_str(&parts.join("*"));
     }
@@ -42,10 +38,7 @@ pub fn poly_to_text(p: &Poly) -> String {
 }
 
 fn needs_parens(p: &Poly) -> bool {
-    p.len() > 1
-        || p.terms()
-            .first()
-            .is_some_and(|t| t.1.signum() < 0 || !t.1.is_integer())
+    p.len() > 1 || p.terms().first().is_some_and(|t| t.1.signum() < 0 || !t.1.is_integer())
 }
 
 /// Plain-text form of a rational function, e.g. `2*f*l/(V0^2*m)`.
@@ -53,7 +46,8 @@ pub fn ratfunc_to_text(r: &RatFunc) -> String {
     if let Some(p) = r.as_poly() {
         return poly_to_text(p);
     }
-    let numerator = if needs_parens(r.numer()) { format!("({})", poly_to_text(r.numer())) } else { poly_to_text(r.numer()) };
+    let numerator =
+        if needs_parens(r.numer()) { format!("({})", poly_to_text(r.numer())) } else { poly_to_text(r.numer()) };
     let factors: Vec<String> = r
         .denom_factors()
         .iter()
@@ -62,7 +56,7 @@ pub fn ratfunc_to_text(r: &RatFunc) -> String {
             if *e == 1 { base } else { format!("{base}^{e}") }
         })
         .collect();
-    if factors.len() == 1 && !factors[0].contains('^') {
+    if let [(_, 1)] = r.denom_factors() {
         format!("{numerator}/{}", factors[0])
     } else {
         format!("{numerator}/({})", factors.join("*"))
@@ -133,9 +127,7 @@ impl SymbolTable {
         let (base, digits, decoration) = match split {
             Some(i) => {
                 let rest = &stem[i..];
-                let d_end = rest
-                    .find(|c: char| !c.is_ascii_digit())
-                    .unwrap_or(rest.len());
+                let d_end = rest.find(|c: char| !c.is_ascii_digit()).unwrap_or(rest.len());
                 (&stem[..i], &rest[..d_end], &rest[d_end..])
             }
             None => match stem.strip_suffix("bar") {
@@ -143,17 +135,13 @@ impl SymbolTable {
                 _ => (stem, "", ""),
             },
         };
-        let letter = GREEK
-            .iter()
-            .find(|(n, _)| *n == base)
-            .map(|(_, l)| (*l).to_owned())
-            .unwrap_or_else(|| {
-                if base.chars().count() == 1 {
-                    base.to_owned()
-                } else {
-                    format!("\\mathrm{{{}}}", base.replace('_', "\\_"))
-                }
-            });
+        let letter = GREEK.iter().find(|(n, _)| *n == base).map(|(_, l)| (*l).to_owned()).unwrap_or_else(|| {
+            if base.chars().count() == 1 {
+                base.to_owned()
+            } else {
+                format!("\\mathrm{{{}}}", base.replace('_', "\\_"))
+            }
+        });
         let mut symbol = match decoration {
             "b" => format!("\\bar{{{letter}}}"),
             "bb" => format!("\\bar{{\\bar{{{letter}}}}}"),
@@ -196,11 +184,7 @@ impl SymbolTable {
             }
             for (v, e) in factors {
                 let sym = self.var(v);
-                parts.push(if e == 1 {
-                    sym
-                } else {
-                    format!("{{{sym}}}^{{{e}}}")
-                });
+                parts.push(if e == 1 { sym } else { format!("{{{sym}}}^{{{e}}}") });
             }
             out.push_str(&parts.join(" "));
         }
@@ -225,11 +209,7 @@ impl SymbolTable {
 }
 
 fn rational_latex(c: &Rational) -> String {
-    if c.is_integer() {
-        c.to_string()
-    } else {
-        format!("\\frac{{{}}}{{{}}}", c.numer(), c.denom())
-    }
+    if c.is_integer() { c.to_string() } else { format!("\\frac{{{}}}{{{}}}", c.numer(), c.denom()) }
 }
 
 #[cfg(test)]

@@ -50,6 +50,7 @@ fn factor_denominator(p: &Poly) -> (Rational, Vec<(Poly, u32)>) {
     } else if let Some(c) = rest.as_constant() {
         constant = &constant * &c;
     }
+    sort_factors(&mut factors);
     (constant, factors)
 }
 
@@ -57,7 +58,7 @@ fn first_displayed_sign(p: &Poly) -> i32 {
     p.terms_for_display().first().map_or(0, |t| t.1.signum())
 }
 
-fn sort_factors(f: &mut Vec<(Poly, u32)>) {
+fn sort_factors(f: &mut [(Poly, u32)]) {
     f.sort_by_cached_key(|(p, _)| p.to_string());
 }
 
@@ -193,6 +194,9 @@ impl RatFunc {
     pub fn pow(&self, e: i32) -> Result<RatFunc, AlgebraError> {
         let base = if e < 0 { self.recip()? } else { self.clone() };
         let k = e.unsigned_abs();
+        if k == 0 {
+            return Ok(RatFunc::one());
+        }
         Ok(RatFunc { num: base.num.pow(k), den: base.den.iter().map(|(f, x)| (f.clone(), x * k)).collect() })
     }
 
@@ -240,7 +244,12 @@ impl RatFunc {
             let term = (&(&self.num * &f.derivative(var)) * &product(Some(i))).scale(&Rational::integer(*e as i64));
             num = &num - &term;
         }
-        let den = self.den.iter().enumerate().map(|(i, (f, e))| (f.clone(), if involved.contains(&i) { e + 1 } else { *e })).collect();
+        let den = self
+            .den
+            .iter()
+            .enumerate()
+            .map(|(i, (f, e))| (f.clone(), if involved.contains(&i) { e + 1 } else { *e }))
+            .collect();
         RatFunc::cancelled(num, den)
     }
 
@@ -257,6 +266,9 @@ impl RatFunc {
 
     /// Multiplies by the constant `c`.
     pub fn scale(&self, c: &Rational) -> RatFunc {
+        if c.is_zero() {
+            return RatFunc::zero();
+        }
         RatFunc { num: self.num.scale(c), den: self.den.clone() }
     }
 }

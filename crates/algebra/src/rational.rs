@@ -55,6 +55,10 @@ impl Rational {
             Some(i) => (&text[..i], text[i + 1..].parse::<i32>().ok()?),
             None => (text, 0),
         };
+        // Refuse absurd exponents rather than building a gigantic integer.
+        if exponent.abs() > 4096 {
+            return None;
+        }
         let (int_part, frac_part) = match mantissa.find('.') {
             Some(i) => (&mantissa[..i], &mantissa[i + 1..]),
             None => (mantissa, ""),
@@ -62,11 +66,7 @@ impl Rational {
         if int_part.is_empty() && frac_part.is_empty() {
             return None;
         }
-        if !int_part
-            .chars()
-            .chain(frac_part.chars())
-            .all(|c| c.is_ascii_digit())
-        {
+        if !int_part.chars().chain(frac_part.chars()).all(|c| c.is_ascii_digit()) {
             return None;
         }
         let digits: BigInt = format!("{int_part}{frac_part}").parse().ok()?;
@@ -132,11 +132,7 @@ impl Rational {
 
     /// Absolute value.
     pub fn abs(&self) -> Rational {
-        if self.signum() < 0 {
-            -self
-        } else {
-            self.clone()
-        }
+        if self.signum() < 0 { -self } else { self.clone() }
     }
 
     /// `1 / self`; `None` for zero.
@@ -155,11 +151,7 @@ impl Rational {
 
     /// Integer power (negative exponents invert; `None` for `0^negative`).
     pub fn pow(&self, exponent: i32) -> Option<Rational> {
-        let base = if exponent < 0 {
-            self.recip()?
-        } else {
-            self.clone()
-        };
+        let base = if exponent < 0 { self.recip()? } else { self.clone() };
         let mut result = Rational::ONE;
         let mut square = base;
         let mut e = exponent.unsigned_abs();
@@ -271,9 +263,7 @@ impl PartialOrd for Rational {
 impl Ord for Rational {
     fn cmp(&self, other: &Rational) -> Ordering {
         match (self, other) {
-            (Rational::Small(a, b), Rational::Small(c, d)) => {
-                (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
-            }
+            (Rational::Small(a, b), Rational::Small(c, d)) => (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128)),
             _ => self.to_big().cmp(&other.to_big()),
         }
     }
@@ -412,14 +402,8 @@ mod tests {
     #[test]
     fn decimal_literals_are_exact() {
         assert_eq!(Rational::from_decimal_str("16.7"), Rational::new(167, 10));
-        assert_eq!(
-            Rational::from_decimal_str("3.0e6"),
-            Some(Rational::integer(3_000_000))
-        );
-        assert_eq!(
-            Rational::from_decimal_str("0.0694"),
-            Rational::new(694, 10000)
-        );
+        assert_eq!(Rational::from_decimal_str("3.0e6"), Some(Rational::integer(3_000_000)));
+        assert_eq!(Rational::from_decimal_str("0.0694"), Rational::new(694, 10000));
         assert_eq!(Rational::from_decimal_str("2e-3"), Rational::new(2, 1000));
         assert_eq!(Rational::from_decimal_str("."), None);
         assert_eq!(Rational::from_decimal_str("1x"), None);

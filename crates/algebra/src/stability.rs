@@ -52,18 +52,11 @@ impl Factored {
         let mut core = match constant.recip() {
             Some(inv) => p.mul_term(&Monomial::one(), &inv),
             None => {
-                return Factored {
-                    constant,
-                    monomial,
-                    positive_factors: vec![],
-                    core: Poly::zero(),
-                };
+                return Factored { constant, monomial, positive_factors: vec![], core: Poly::zero() };
             }
         };
         if !monomial.is_one() {
-            core = core
-                .div_exact(&Poly::term(monomial.clone(), Rational::ONE))
-                .unwrap_or(core);
+            core = core.div_exact(&Poly::term(monomial.clone(), Rational::ONE)).unwrap_or(core);
         }
         let mut positive_factors = Vec::new();
         for c in candidates {
@@ -89,12 +82,7 @@ impl Factored {
                 }
             }
         }
-        Factored {
-            constant,
-            monomial,
-            positive_factors,
-            core,
-        }
+        Factored { constant, monomial, positive_factors, core }
     }
 
     /// Multiplies the parts back together.
@@ -119,14 +107,10 @@ impl Hurwitz {
             coefficients.pop();
         }
         let Some(lead) = coefficients.last() else {
-            return Err(AlgebraError::Shape(
-                "the zero polynomial has no stability conditions".into(),
-            ));
+            return Err(AlgebraError::Shape("the zero polynomial has no stability conditions".into()));
         };
         if coefficients.len() < 2 {
-            return Err(AlgebraError::Shape(
-                "a constant has no roots to test".into(),
-            ));
+            return Err(AlgebraError::Shape("a constant has no roots to test".into()));
         }
         let mut negated = false;
         let mut preconditions = Vec::new();
@@ -138,11 +122,7 @@ impl Hurwitz {
         } else if !lead.has_positive_coefficients() {
             preconditions.push(lead.clone());
         }
-        Ok(Hurwitz {
-            coefficients,
-            negated,
-            preconditions,
-        })
+        Ok(Hurwitz { coefficients, negated, preconditions })
     }
 
     /// Degree `n`.
@@ -163,13 +143,7 @@ impl Hurwitz {
     /// The `n × n` Hurwitz matrix: `H[i][j] = a_{2j − i + 1}` (0-based) with `a_k = p_{n−k}`.
     pub fn matrix(&self) -> Matrix<Poly> {
         let n = self.degree();
-        let a = |k: i64| -> Poly {
-            if k < 0 || k > n as i64 {
-                Poly::zero()
-            } else {
-                self.p(n - k as usize)
-            }
-        };
+        let a = |k: i64| -> Poly { if k < 0 || k > n as i64 { Poly::zero() } else { self.p(n - k as usize) } };
         let mut h = Matrix::zeros(n, n);
         for i in 0..n {
             for j in 0..n {
@@ -182,9 +156,7 @@ impl Hurwitz {
     /// The leading principal minors `[Δ₁, …, Δₙ]` of the Hurwitz matrix.
     pub fn determinants(&self) -> Result<Vec<Poly>, AlgebraError> {
         let h = self.matrix();
-        (1..=self.degree())
-            .map(|k| h.leading_block(k).det())
-            .collect()
+        (1..=self.degree()).map(|k| h.leading_block(k).det()).collect()
     }
 
     /// The minors with content, monomial and positive-coefficient factors split off.
@@ -205,19 +177,11 @@ impl Hurwitz {
     pub fn lienard_chipart(&self) -> Result<Vec<Condition>, AlgebraError> {
         let dets = self.determinants()?;
         let n = self.degree();
-        let mut conditions: Vec<Condition> = (0..=n)
-            .rev()
-            .map(|k| Condition {
-                name: format!("p{k}"),
-                expression: self.p(k),
-            })
-            .collect();
+        let mut conditions: Vec<Condition> =
+            (0..=n).rev().map(|k| Condition { name: format!("p{k}"), expression: self.p(k) }).collect();
         let mut k = n as i64 - 1;
         while k >= 1 {
-            conditions.push(Condition {
-                name: format!("Delta{k}"),
-                expression: dets[k as usize - 1].clone(),
-            });
+            conditions.push(Condition { name: format!("Delta{k}"), expression: dets[k as usize - 1].clone() });
             k -= 2;
         }
         Ok(conditions)
@@ -229,11 +193,7 @@ impl Hurwitz {
     pub fn boundary(&self) -> Result<(Poly, Poly), AlgebraError> {
         let n = self.degree();
         let h = self.matrix();
-        let delta = if n >= 2 {
-            h.leading_block(n - 1).det()?
-        } else {
-            Poly::int(1)
-        };
+        let delta = if n >= 2 { h.leading_block(n - 1).det()? } else { Poly::int(1) };
         Ok((self.p(0), delta))
     }
 
@@ -285,10 +245,7 @@ pub struct RouthArray {
 impl RouthArray {
     /// The first column.
     pub fn first_column(&self) -> Vec<RatFunc> {
-        self.rows
-            .iter()
-            .map(|r| r.first().cloned().unwrap_or_else(RatFunc::zero))
-            .collect()
+        self.rows.iter().map(|r| r.first().cloned().unwrap_or_else(RatFunc::zero)).collect()
     }
 }
 
@@ -302,24 +259,8 @@ fn routh_array(p: &[Poly]) -> Result<RouthArray, AlgebraError> {
     let a = |k: usize| -> RatFunc { RatFunc::from_poly(p[n - k].clone()) };
     let width = n / 2 + 1;
     let mut rows: Vec<Vec<RatFunc>> = Vec::with_capacity(n + 1);
-    let row0: Vec<RatFunc> = (0..width)
-        .map(|i| {
-            if 2 * i <= n {
-                a(2 * i)
-            } else {
-                RatFunc::zero()
-            }
-        })
-        .collect();
-    let row1: Vec<RatFunc> = (0..width)
-        .map(|i| {
-            if 2 * i < n {
-                a(2 * i + 1)
-            } else {
-                RatFunc::zero()
-            }
-        })
-        .collect();
+    let row0: Vec<RatFunc> = (0..width).map(|i| if 2 * i <= n { a(2 * i) } else { RatFunc::zero() }).collect();
+    let row1: Vec<RatFunc> = (0..width).map(|i| if 2 * i < n { a(2 * i + 1) } else { RatFunc::zero() }).collect();
     rows.push(row0);
     rows.push(row1);
     let mut events = Vec::new();
@@ -340,11 +281,7 @@ fn routh_array(p: &[Poly]) -> Result<RouthArray, AlgebraError> {
             let derived: Vec<RatFunc> = (0..rows[r].len())
                 .map(|i| {
                     let power = degree as i64 - 2 * i as i64;
-                    if power >= 1 {
-                        &above[i] * &RatFunc::constant(Rational::integer(power))
-                    } else {
-                        RatFunc::zero()
-                    }
+                    if power >= 1 { &above[i] * &RatFunc::constant(Rational::integer(power)) } else { RatFunc::zero() }
                 })
                 .collect();
             events.push(RouthEvent::ZeroRow { row: r, auxiliary });
@@ -379,11 +316,7 @@ mod tests {
 
     fn quartic() -> Hurwitz {
         let s = Var::new("s");
-        Hurwitz::new(
-            &parse_poly("p4*s^4 + p3*s^3 + p2*s^2 + p1*s + p0").unwrap(),
-            s,
-        )
-        .unwrap()
+        Hurwitz::new(&parse_poly("p4*s^4 + p3*s^3 + p2*s^2 + p1*s + p0").unwrap(), s).unwrap()
     }
 
     #[test]
@@ -399,14 +332,8 @@ mod tests {
     fn last_minor_splits_off_p0() {
         let f = quartic().factored_determinants().unwrap();
         // p0 is a single variable here, so it is split off as the monomial factor.
-        assert_eq!(
-            Poly::term(f[3].monomial.clone(), Rational::ONE),
-            parse_poly("p0").unwrap()
-        );
-        assert_eq!(
-            f[3].core,
-            parse_poly("p1*p2*p3 - p0*p3^2 - p4*p1^2").unwrap()
-        );
+        assert_eq!(Poly::term(f[3].monomial.clone(), Rational::ONE), parse_poly("p0").unwrap());
+        assert_eq!(f[3].core, parse_poly("p1*p2*p3 - p0*p3^2 - p4*p1^2").unwrap());
         // A compound p0 with positive coefficients is split off as a positive factor.
         let s = Var::new("s");
         let h = Hurwitz::new(&parse_poly("s^3 + 2*s^2 + 3*s + (4*a + 6*b)").unwrap(), s).unwrap();
@@ -414,10 +341,7 @@ mod tests {
         let d = h.determinants().unwrap();
         assert_eq!(f[2].constant, Rational::integer(4));
         assert_eq!(f[2].core, parse_poly("3 - 2*a - 3*b").unwrap());
-        assert_eq!(
-            f[2].positive_factors,
-            vec![parse_poly("2*a + 3*b").unwrap()]
-        );
+        assert_eq!(f[2].positive_factors, vec![parse_poly("2*a + 3*b").unwrap()]);
         assert_eq!(f[2].expand(), d[2]);
     }
 
@@ -442,10 +366,7 @@ mod tests {
         // s^3 + s^2 + s + 1 = (s + 1)(s^2 + 1): the s^1 row vanishes.
         let h = Hurwitz::new(&parse_poly("s^3 + s^2 + s + 1").unwrap(), s).unwrap();
         let r = h.routh_array().unwrap();
-        assert!(matches!(
-            r.events.as_slice(),
-            [RouthEvent::ZeroRow { row: 2, .. }]
-        ));
+        assert!(matches!(r.events.as_slice(), [RouthEvent::ZeroRow { row: 2, .. }]));
         assert_eq!(r.rows[2][0], RatFunc::constant(Rational::integer(2)));
     }
 }

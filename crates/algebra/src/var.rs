@@ -19,12 +19,7 @@ struct Interner {
 
 fn interner() -> &'static RwLock<Interner> {
     static TABLE: OnceLock<RwLock<Interner>> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        RwLock::new(Interner {
-            ids: HashMap::new(),
-            names: Vec::new(),
-        })
-    })
+    TABLE.get_or_init(|| RwLock::new(Interner { ids: HashMap::new(), names: Vec::new() }))
 }
 
 impl Var {
@@ -57,10 +52,7 @@ impl Var {
 
     /// The variable's name.
     pub fn name(self) -> &'static str {
-        interner()
-            .read()
-            .map(|t| t.names[self.0 as usize])
-            .unwrap_or("?")
+        interner().read().map(|t| t.names[self.0 as usize]).unwrap_or("?")
     }
 }
 

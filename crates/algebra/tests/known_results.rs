@@ -7,8 +7,7 @@ mod common;
 
 use algebra::stability::routh_epsilon;
 use algebra::{
-    AlgebraError, Hurwitz, Matrix, Poly, PolyMatrix, RatFunc, Rational, RouthEvent, SymbolTable,
-    Var, parse, parse_poly,
+    AlgebraError, Hurwitz, Matrix, Poly, PolyMatrix, RatFunc, Rational, RouthEvent, SymbolTable, Var, parse, parse_poly,
 };
 use common::chain_matrix;
 
@@ -59,9 +58,10 @@ fn wickens_determinant_matches_printed_eq_12() {
         assert_eq!(coefficients[power], p(printed), "p{power}: derived {}", coefficients[power]);
     }
     // And the whole determinant is Σ p_k s^k.
-    let rebuilt = PRINTED_EQ12.iter().enumerate().fold(Poly::zero(), |acc, (k, t)| {
-        &acc + &(&p(t) * &Poly::var(s).pow(4 - k as u32))
-    });
+    let rebuilt = PRINTED_EQ12
+        .iter()
+        .enumerate()
+        .fold(Poly::zero(), |acc, (k, t)| &acc + &(&p(t) * &Poly::var(s).pow(4 - k as u32)));
     assert_eq!(det, rebuilt);
     assert_eq!(det.len(), 10);
 }
@@ -74,12 +74,8 @@ fn wickens_determinant_in_terms_of_speed() {
         vec![r("mu*alpha"), r("j*s^2 + mu*s/v + eps1")],
     ])
     .unwrap();
-    let expected = wickens_matrix()
-        .det()
-        .map(RatFunc::from_poly)
-        .unwrap()
-        .substitute(Var::new("w"), &r("1/v"))
-        .unwrap();
+    let expected =
+        wickens_matrix().det().map(RatFunc::from_poly).unwrap().substitute(Var::new("w"), &r("1/v")).unwrap();
     assert_eq!(m.det_bareiss().unwrap(), expected);
     assert_eq!(m.det_berkowitz().unwrap(), expected);
     assert_eq!(m.det_minors().unwrap(), expected);
@@ -110,16 +106,11 @@ fn wickens_hurwitz_conditions() {
     // p1 and p3 both carry w, so Δ3 has the factor w²; and Δ3 vanishes when
     // either creep coefficient does (for mu = 0 the three products cancel), so
     // the monomial factor is mu·mu_p·w².
-    let zero = |name: &'static str| {
-        move |v: Var| (v.name() == name).then_some(Rational::ZERO)
-    };
+    let zero = |name: &'static str| move |v: Var| (v.name() == name).then_some(Rational::ZERO);
     assert!(d[2].partial_eval(&zero("mu")).is_zero());
     assert!(d[2].partial_eval(&zero("mu_p")).is_zero());
     let f = h.factored_determinants().unwrap();
-    assert_eq!(
-        Poly::term(f[2].monomial.clone(), Rational::ONE),
-        p("mu*mu_p*w^2")
-    );
+    assert_eq!(Poly::term(f[2].monomial.clone(), Rational::ONE), p("mu*mu_p*w^2"));
     assert_eq!(f[2].expand(), d[2]);
     assert_eq!(h.boundary().unwrap(), (p0, delta3));
 }
@@ -155,10 +146,7 @@ fn hurwitz_minors_of_a_general_quartic() {
 #[test]
 fn lienard_chipart_conditions_of_a_quartic() {
     let conditions = general_quartic().lienard_chipart().unwrap();
-    let listed: Vec<(&str, Poly)> = conditions
-        .iter()
-        .map(|c| (c.name.as_str(), c.expression.clone()))
-        .collect();
+    let listed: Vec<(&str, Poly)> = conditions.iter().map(|c| (c.name.as_str(), c.expression.clone())).collect();
     assert_eq!(
         listed,
         vec![
@@ -273,55 +261,28 @@ fn malformed_expressions_report_column_and_reason() {
 #[test]
 fn division_by_zero_is_an_error() {
     let x = p("x + 1");
-    assert_eq!(
-        RatFunc::new(x.clone(), Poly::zero()).err(),
-        Some(AlgebraError::DivisionByZero)
-    );
-    assert_eq!(
-        r("x").checked_div(&RatFunc::zero()).err(),
-        Some(AlgebraError::DivisionByZero)
-    );
-    assert_eq!(
-        r("x").checked_div(&(&r("x") - &r("x"))).err(),
-        Some(AlgebraError::DivisionByZero)
-    );
+    assert_eq!(RatFunc::new(x.clone(), Poly::zero()).err(), Some(AlgebraError::DivisionByZero));
+    assert_eq!(r("x").checked_div(&RatFunc::zero()).err(), Some(AlgebraError::DivisionByZero));
+    assert_eq!(r("x").checked_div(&(&r("x") - &r("x"))).err(), Some(AlgebraError::DivisionByZero));
     assert_eq!(x.div_exact(&Poly::zero()), Err(AlgebraError::DivisionByZero));
-    assert_eq!(
-        Poly::zero().div_exact(&Poly::zero()),
-        Err(AlgebraError::DivisionByZero)
-    );
+    assert_eq!(Poly::zero().div_exact(&Poly::zero()), Err(AlgebraError::DivisionByZero));
     assert_eq!(RatFunc::zero().recip().err(), Some(AlgebraError::DivisionByZero));
     assert_eq!(RatFunc::zero().pow(-2).err(), Some(AlgebraError::DivisionByZero));
     // Evaluation at a pole.
     let pole = r("1/(x - 2)");
     let at_two = pole.eval(&|_| Some(Rational::integer(2)));
     assert_eq!(at_two, Err(AlgebraError::DivisionByZero));
-    assert_eq!(
-        pole.eval_f64(&|_| Some(2.0)),
-        Err(AlgebraError::DivisionByZero)
-    );
+    assert_eq!(pole.eval_f64(&|_| Some(2.0)), Err(AlgebraError::DivisionByZero));
 }
 
 #[test]
 fn inexact_division_is_an_error() {
     let e = p("x^2 + 1").div_exact(&p("x + 1")).unwrap_err();
-    assert_eq!(
-        e,
-        AlgebraError::NotExact {
-            dividend: "x^2 + 1".into(),
-            divisor: "x + 1".into(),
-        }
-    );
+    assert_eq!(e, AlgebraError::NotExact { dividend: "x^2 + 1".into(), divisor: "x + 1".into() });
     assert_eq!(e.to_string(), "`x^2 + 1` is not divisible by `x + 1`");
     // By a monomial, and by a polynomial whose leading term divides but which does not.
-    assert!(matches!(
-        p("x*y + x").div_exact(&p("y")),
-        Err(AlgebraError::NotExact { .. })
-    ));
-    assert!(matches!(
-        p("x^2 + y").div_exact(&p("x + y")),
-        Err(AlgebraError::NotExact { .. })
-    ));
+    assert!(matches!(p("x*y + x").div_exact(&p("y")), Err(AlgebraError::NotExact { .. })));
+    assert!(matches!(p("x^2 + y").div_exact(&p("x + y")), Err(AlgebraError::NotExact { .. })));
     assert_eq!(p("x^2 - y^2").div_exact(&p("x + y")), Ok(p("x - y")));
     assert_eq!(p("3*x*y").div_exact(&p("3/2*x")), Ok(p("2*y")));
 }
@@ -341,10 +302,7 @@ fn shape_errors() {
 // ----------------------------------------------------------------- Routh array
 
 fn numeric_routh(text: &str) -> algebra::RouthArray {
-    Hurwitz::new(&p(text), Var::new("s"))
-        .unwrap()
-        .routh_array()
-        .unwrap()
+    Hurwitz::new(&p(text), Var::new("s")).unwrap().routh_array().unwrap()
 }
 
 #[test]
@@ -364,10 +322,7 @@ fn routh_zero_pivot_uses_the_extended_table() {
     assert_eq!(column[4], one);
     // As eps → 0⁺ the signs are + + + − +: two sign changes, two roots in Re s > 0.
     let small = q(1, 1000);
-    let signs: Vec<i32> = column
-        .iter()
-        .map(|c| c.eval(&|_| Some(small.clone())).unwrap().signum())
-        .collect();
+    let signs: Vec<i32> = column.iter().map(|c| c.eval(&|_| Some(small.clone())).unwrap().signum()).collect();
     assert_eq!(signs, vec![1, 1, 1, -1, 1]);
 }
 
@@ -376,30 +331,15 @@ fn routh_zero_row_uses_the_auxiliary_polynomial() {
     // s^3 + s^2 + s + 1 = (s + 1)(s^2 + 1): the s^1 row vanishes; auxiliary s^2 + 1.
     let routh = numeric_routh("s^3 + s^2 + s + 1");
     let c = |n: i64| RatFunc::constant(Rational::integer(n));
-    assert_eq!(
-        routh.events,
-        vec![RouthEvent::ZeroRow {
-            row: 2,
-            auxiliary: vec![c(1), c(0), c(1)],
-        }]
-    );
+    assert_eq!(routh.events, vec![RouthEvent::ZeroRow { row: 2, auxiliary: vec![c(1), c(0), c(1)] }]);
     assert_eq!(routh.first_column(), vec![c(1), c(1), c(2), c(1)]);
 
     // s^4 + 5s^2 + 4 = (s^2 + 1)(s^2 + 4): already the s^3 row vanishes.
     let routh = numeric_routh("s^4 + 5*s^2 + 4");
-    assert_eq!(
-        routh.events,
-        vec![RouthEvent::ZeroRow {
-            row: 1,
-            auxiliary: vec![c(4), c(0), c(5), c(0), c(1)],
-        }]
-    );
+    assert_eq!(routh.events, vec![RouthEvent::ZeroRow { row: 1, auxiliary: vec![c(4), c(0), c(5), c(0), c(1)] }]);
     assert_eq!(routh.rows[1][..2], [c(4), c(10)]);
     let frac = |n, d| RatFunc::constant(q(n, d));
-    assert_eq!(
-        routh.first_column(),
-        vec![c(1), c(4), frac(5, 2), frac(18, 5), c(4)]
-    );
+    assert_eq!(routh.first_column(), vec![c(1), c(4), frac(5, 2), frac(18, 5), c(4)]);
 }
 
 #[test]
@@ -416,21 +356,13 @@ fn stable_wickens_quartic_has_a_positive_routh_column() {
         }
     };
     // All parameters 1, alpha = 1/2: p = s^4 + 2s^3 + 3s^2 + 2s + 3/2, Δ3 = 2 > 0.
-    let column: Vec<Rational> = routh
-        .first_column()
-        .iter()
-        .map(|c| c.eval(&at(q(1, 2))).unwrap())
-        .collect();
+    let column: Vec<Rational> = routh.first_column().iter().map(|c| c.eval(&at(q(1, 2))).unwrap()).collect();
     assert_eq!(column, vec![q(1, 1), q(2, 1), q(2, 1), q(1, 2), q(3, 2)]);
     assert!(column.iter().all(|c| c.signum() > 0));
     let d = h.determinants().unwrap();
     assert!(d.iter().all(|d| d.eval(&at(q(1, 2))).unwrap().signum() > 0));
     // alpha = 2: Δ3 = 4 − 4·alpha < 0, two sign changes in the first column.
-    let signs: Vec<i32> = routh
-        .first_column()
-        .iter()
-        .map(|c| c.eval(&at(q(2, 1))).unwrap().signum())
-        .collect();
+    let signs: Vec<i32> = routh.first_column().iter().map(|c| c.eval(&at(q(2, 1))).unwrap().signum()).collect();
     assert_eq!(signs, vec![1, 1, 1, -1, 1]);
 }
 
@@ -465,9 +397,9 @@ fn plain_text_printing_is_parseable() {
     assert_eq!(r("(mu*eps1 + mu_p)/(j + 1)").to_string(), "(eps1*mu + mu_p)/(j + 1)");
 }
 
-/// Fails at the time of writing: a denominator that is a single monomial with
-/// several factors is printed without parentheses, so `a/(x*y)` comes out as
-/// `a/x*y`, which the parser reads as `(a/x)*y`.
+/// Regression: a denominator that is a single monomial with several factors
+/// was once printed without parentheses (`a/(x*y)` as `a/x*y`, which the
+/// parser reads as `(a/x)*y`).
 #[test]
 fn printed_ratfunc_with_monomial_denominator_parses_back() {
     for text in ["a/(x*y)", "(a + b)/(x^2*y)", "2*z/(x*y*t)"] {
@@ -475,4 +407,62 @@ fn printed_ratfunc_with_monomial_denominator_parses_back() {
         let printed = value.to_string();
         assert_eq!(r(&printed), value, "{text} printed as {printed}");
     }
+}
+
+// ------------------------------------------------------ rational-function forms
+
+/// Fails at the time of writing: `RatFunc::pow(0)` multiplies every
+/// denominator exponent by zero and keeps the factors, so `(1/(x + 1))^0` is
+/// stored as `1/(x + 1)^0`: equal to one by cross-multiplication, but not
+/// recognised by `as_poly`, printed as `1/((x + 1)^0)` and refused by
+/// `parse_poly`.
+#[test]
+fn ratfunc_to_the_power_zero_is_the_polynomial_one() {
+    let one = r("1/(x + 1)").pow(0).unwrap();
+    assert_eq!(one, RatFunc::one());
+    assert_eq!(one.as_poly(), Some(&Poly::int(1)));
+    assert_eq!(one.to_string(), "1");
+    assert_eq!(parse_poly("(a/(x + 1))^0"), Ok(Poly::int(1)));
+}
+
+/// Fails at the time of writing: `RatFunc::scale(&0)` keeps the denominator,
+/// so the result is a zero that `as_poly` does not recognise and that prints
+/// as `0/(x + 1)`.
+#[test]
+fn ratfunc_scaled_by_zero_is_the_polynomial_zero() {
+    let zero = r("1/(x + 1)").scale(&Rational::ZERO);
+    assert!(zero.is_zero());
+    assert_eq!(zero.as_poly(), Some(&Poly::zero()));
+    assert_eq!(zero.to_string(), "0");
+}
+
+#[test]
+fn ratfunc_cancels_known_factors() {
+    assert_eq!(r("(x^2 - y^2)/(x - y)").as_poly(), Some(&p("x + y")));
+    assert_eq!(r("x/(x*y)").to_string(), "1/y");
+    let sum = &r("1/(x - y)") + &r("1/(y - x)");
+    assert_eq!(sum.as_poly(), Some(&Poly::zero()));
+    let product = &r("(x + 1)/(y - 1)") * &r("(y - 1)/(x + 1)");
+    assert_eq!(product.as_poly(), Some(&Poly::int(1)));
+}
+
+/// Fails at the time of writing: `RatFunc::new` keeps the denominator factors
+/// in the order `factor_denominator` produces them (monomial variables in
+/// handle order, i.e. order of first use, then the rest) and never sorts them
+/// (only `merge_factors` does), so the printed text depends on the order in
+/// which variables were first used, and differs from the same value built by
+/// the parser (which goes through `checked_div`, hence `merge_factors`).
+#[test]
+fn ratfunc_denominator_prints_independently_of_interning_order() {
+    // Names used nowhere else, interned in reverse alphabetical order.
+    let late = Var::new("order_zz");
+    let early = Var::new("order_aa");
+    let den = &Poly::var(early) * &Poly::var(late);
+    let built = RatFunc::new(Poly::int(1), den).unwrap();
+    let parsed = r("1/(order_aa*order_zz)");
+    assert_eq!(built, parsed);
+    assert_eq!(parsed.to_string(), "1/(order_aa*order_zz)");
+    assert_eq!(built.to_string(), parsed.to_string());
+    let t = SymbolTable::new();
+    assert_eq!(t.ratfunc(&built), t.ratfunc(&parsed));
 }

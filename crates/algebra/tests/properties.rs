@@ -5,9 +5,7 @@
 //! Every property runs with a fixed ChaCha seed and no failure persistence, so
 //! a run is reproducible: the same cases are generated on every machine.
 
-use algebra::{
-    AlgebraError, Matrix, Monomial, Poly, PolyMatrix, RatFunc, Rational, Var, parse, parse_poly,
-};
+use algebra::{AlgebraError, Matrix, Monomial, Poly, PolyMatrix, RatFunc, Rational, Var, parse, parse_poly};
 use proptest::prelude::*;
 use proptest::test_runner::{RngAlgorithm, RngSeed};
 use std::collections::HashMap;
@@ -93,8 +91,7 @@ fn entry() -> impl Strategy<Value = Poly> {
 }
 
 fn square(n: usize) -> impl Strategy<Value = PolyMatrix> {
-    prop::collection::vec(prop::collection::vec(entry(), n), n)
-        .prop_map(|rows| Matrix::from_rows(rows).unwrap())
+    prop::collection::vec(prop::collection::vec(entry(), n), n).prop_map(|rows| Matrix::from_rows(rows).unwrap())
 }
 
 fn square_pair() -> impl Strategy<Value = (PolyMatrix, PolyMatrix)> {
@@ -103,18 +100,12 @@ fn square_pair() -> impl Strategy<Value = (PolyMatrix, PolyMatrix)> {
 
 /// A point: a rational value for each of `x, y, z, t`.
 fn point() -> impl Strategy<Value = [Rational; 4]> {
-    [
-        small_rational(),
-        small_rational(),
-        small_rational(),
-        small_rational(),
-    ]
+    [small_rational(), small_rational(), small_rational(), small_rational()]
 }
 
 fn eval(p: &Poly, at: &[Rational; 4]) -> Rational {
     let vs = vars();
-    p.eval(&|v| vs.iter().position(|&u| u == v).map(|i| at[i].clone()))
-        .unwrap()
+    p.eval(&|v| vs.iter().position(|&u| u == v).map(|i| at[i].clone())).unwrap()
 }
 
 fn eval_rf(r: &RatFunc, at: &[Rational; 4]) -> Result<Rational, AlgebraError> {
@@ -128,14 +119,29 @@ fn ratfunc() -> impl Strategy<Value = RatFunc> {
         .prop_map(|(n, d)| RatFunc::new(n, d).unwrap())
 }
 
+/// A rational function whose denominator is a product of one to three
+/// factors from a short list, with repeats, so that sums and quotients meet
+/// common, repeated and cancelling factors.
+fn factored_ratfunc() -> impl Strategy<Value = RatFunc> {
+    const FACTORS: [&str; 7] = ["x", "y", "x - y", "y - x", "y + 1", "2*x + 3*z", "x*z - 1"];
+    (small_poly(), prop::collection::vec((0usize..FACTORS.len(), 1u32..=2), 1..=3), any::<bool>()).prop_map(
+        |(n, fs, share)| {
+            let den = fs.iter().fold(Poly::int(1), |acc, &(i, e)| &acc * &parse_poly(FACTORS[i]).unwrap().pow(e));
+            // Sometimes let the numerator share the first factor.
+            let num = if share { &n * &parse_poly(FACTORS[fs[0].0]).unwrap() } else { n };
+            RatFunc::new(num, den).unwrap()
+        },
+    )
+}
+
+fn any_ratfunc() -> impl Strategy<Value = RatFunc> {
+    prop_oneof![ratfunc(), factored_ratfunc()]
+}
+
 /// A rational `i64 / i64` over the whole range, to exercise the overflow path.
 fn wide_rational() -> impl Strategy<Value = Rational> {
-    prop_oneof![
-        (any::<i64>(), 1i64..=i64::MAX),
-        (-1000i64..=1000, 1i64..=1000),
-        (any::<i64>(), Just(1i64)),
-    ]
-    .prop_map(|(n, d)| Rational::new(n, d).unwrap())
+    prop_oneof![(any::<i64>(), 1i64..=i64::MAX), (-1000i64..=1000, 1i64..=1000), (any::<i64>(), Just(1i64)),]
+        .prop_map(|(n, d)| Rational::new(n, d).unwrap())
 }
 
 // ----------------------------------------------------------------- rationals
@@ -257,7 +263,7 @@ proptest! {
 
     #[test]
     fn ratfunc_substitution_commutes_with_evaluation(
-        p in ratfunc(), q in ratfunc(), which in 0usize..3, at in point()
+        p in any_ratfunc(), q in any_ratfunc(), which in 0usize..3, at in point()
     ) {
         let x = vars()[which];
         let Ok(qv) = eval_rf(&q, &at) else { return Ok(()) };
@@ -455,23 +461,10 @@ proptest! {
         prop_assert_eq!(parse_poly(&text), Ok(p.clone()), "text {}", text);
     }
 
-    /// Fails: a denominator that is a single monomial with two or more
-    /// factors is printed without parentheses (`a/(x*y)` as `a/x*y`).
+    /// Includes denominators that are a bare product of variables, which an
+    /// earlier printer wrote without parentheses (`a/(x*y)` as `a/x*y`).
     #[test]
-    fn printed_ratfuncs_parse_back(r in ratfunc()) {
-        let text = r.to_string();
-        let back = parse(&text).unwrap();
-        prop_assert_eq!(&back, &r, "text {}", text);
-    }
-
-    /// The same round trip restricted to denominators that are not a bare
-    /// product of two or more variables: passes, so the fault is confined there.
-    #[test]
-    fn printed_ratfuncs_without_monomial_denominators_parse_back(
-        r in ratfunc().prop_filter("no multi-factor monomial denominator", |r| {
-            !(r.denom().len() == 1 && r.denom().terms()[0].0.factors().len() >= 2)
-        })
-    ) {
+    fn printed_ratfuncs_parse_back(r in any_ratfunc()) {
         let text = r.to_string();
         let back = parse(&text).unwrap();
         prop_assert_eq!(&back, &r, "text {}", text);
@@ -479,7 +472,9 @@ proptest! {
 
     #[test]
     fn printing_does_not_depend_on_construction_or_interning_order(
-        s in shape(4, 2, 6), rotate in 0usize..6
+        s in shape(4, 2, 6),
+        d in shape(4, 1, 3).prop_filter("non-zero", |d| !d.is_empty()),
+        rotate in 0usize..6,
     ) {
         let (fwd, rev) = opposite_sets();
         let p = build(fwd, &s);
@@ -501,6 +496,14 @@ proptest! {
         prop_assert_eq!(r.to_string().replace("rev_", "fwd_"), p.to_string());
         let latex = algebra::SymbolTable::new();
         prop_assert_eq!(latex.poly(&r).replace("rev", "fwd"), latex.poly(&p));
+        // Rational functions too: the denominator's normal form (sign, factor
+        // order) must not depend on the handle order either.
+        let (df, dr) = (build(fwd, &d), build(rev, &d));
+        prop_assume!(!df.is_zero());
+        let rf = RatFunc::new(p.clone(), df).unwrap();
+        let rr = RatFunc::new(r.clone(), dr).unwrap();
+        prop_assert_eq!(rr.to_string().replace("rev_", "fwd_"), rf.to_string());
+        prop_assert_eq!(latex.ratfunc(&rr).replace("rev", "fwd"), latex.ratfunc(&rf));
     }
 }
 
@@ -510,7 +513,7 @@ proptest! {
     #![proptest_config(config(1000))]
 
     #[test]
-    fn ratfunc_arithmetic_agrees_with_evaluation(a in ratfunc(), b in ratfunc(), at in point()) {
+    fn ratfunc_arithmetic_agrees_with_evaluation(a in any_ratfunc(), b in any_ratfunc(), at in point()) {
         let (Ok(x), Ok(y)) = (eval_rf(&a, &at), eval_rf(&b, &at)) else {
             return Ok(()); // a denominator vanishes at this point
         };
@@ -527,7 +530,7 @@ proptest! {
     }
 
     #[test]
-    fn ratfunc_field_laws(a in ratfunc(), b in ratfunc(), c in ratfunc()) {
+    fn ratfunc_field_laws(a in any_ratfunc(), b in any_ratfunc(), c in any_ratfunc()) {
         prop_assert_eq!(&a + &b, &b + &a);
         prop_assert_eq!(&a * &b, &b * &a);
         prop_assert_eq!(&(&a + &b) + &c, &a + &(&b + &c));
@@ -546,7 +549,6 @@ proptest! {
         let den = r.denom();
         prop_assert!(!den.is_zero());
         prop_assert_eq!(den.content(), Rational::ONE);
-        prop_assert!(den.leading_term().unwrap().1.signum() > 0);
         prop_assert!(r.numer().is_zero() || r.numer().monomial_gcd().gcd(&den.monomial_gcd()).is_one());
     }
 }

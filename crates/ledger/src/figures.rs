@@ -8,28 +8,40 @@
 //!
 //! # Layout
 //!
-//! Every figure is [`WIDTH`] × [`HEIGHT`] pixels on a white background: the title centred
-//! at the top, below it a legend strip (one entry per labelled series, wrapped onto up to
-//! five rows, so that the legend never covers data; entries that do not fit are left out),
-//! then the framed plot area with a light grid, tick labels on the left and bottom axes and the axis labels
-//! outside them. Series are drawn in the order given, in the colours of [`PALETTE`]
-//! (series `i` gets `PALETTE[i % PALETTE.len()]`), two pixels wide. Markers are black
-//! diamonds with a white rim and a text label next to them; vertical reference lines are
-//! dashed dark grey with their label at the top of the plot area. With
-//! [`Chart::zero_lines`] the lines `x = 0` and `y = 0` are drawn (on linear axes, when they
-//! are in range).
+//! Every figure is [`WIDTH`] × [`HEIGHT`] pixels on a white background. From the top:
+//!
+//! * the title, bold and centred over the plot area;
+//! * a legend strip with one entry (a line and/or dot sample in the series colour, then
+//!   the label) per labelled series: a single centred row if it fits, otherwise a grid
+//!   of up to five rows; entries that do not fit are left out. The legend lies outside
+//!   the plot area, so it never covers data;
+//! * the framed plot area with a light grid (bold lines at the labelled ticks, fainter
+//!   ones halfway between them or at the intermediate values of a decade), tick labels
+//!   left of and below the frame and the axis labels outside them, the y label rotated.
+//!
+//! Series are drawn in the order given, two pixels wide, in the colours of [`PALETTE`]
+//! (series `i` gets `PALETTE[i % PALETTE.len()]`); dots have a radius of three pixels.
+//! Markers are black diamonds with a white rim; vertical lines are dashed dark grey. Their
+//! labels are written last, on translucent white boxes, next to the diamond or at the top
+//! of the line, at whichever candidate position stays inside the plot area, does not
+//! overlap another label and covers the least data. With [`Chart::zero_lines`] the lines
+//! `x = 0` and `y = 0` are drawn in grey (on linear axes, when they are in range).
 //!
 //! # Ranges and ticks
 //!
 //! Without an explicit range an axis spans all the data (series points, markers, and for
 //! the x axis the vertical lines) plus a margin of 5 % of the span on each side, measured
-//! in decades on a logarithmic axis. When only the other axis has an explicit range, the
-//! automatic range covers the points that are visible in it. Constant data get a range
+//! in decades on a logarithmic axis. When the other axis has an explicit range, the
+//! automatic range covers only the points visible in it (all points, if none is).
+//! Constant data get a range
 //! of ±10 % of the value (±1 around zero; a factor of two either way on a logarithmic
 //! axis). Ticks fall on "nice" values (1, 2 or 5 times a power of ten on a linear axis;
 //! decades, or 1-2-5 and 1…9 times a power of ten over short logarithmic ranges) and
 //! their labels are produced from exact decimal digits, so they never show rounding
-//! noise such as `0.30000000000000004`.
+//! noise such as `0.30000000000000004`. The labels of a linear axis all have the same
+//! number of decimals; very large or small values are written in scientific notation
+//! with a common exponent (`-0.5e6`, `0`, `0.5e6`, `1.0e6`). On the x axis fewer ticks
+//! are used when long labels would otherwise run into each other.
 //!
 //! # Breaks and validation
 //!
@@ -69,8 +81,8 @@ use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::drawing::{DrawingArea, DrawingAreaErrorKind};
 use plotters::element::DashedPathElement;
 use plotters::prelude::{
-    BLACK, ChartBuilder, Circle, Color, IntoDrawingArea, IntoFont, PathElement,
-    Polygon, RGBColor, Rectangle, SVGBackend, ShapeStyle, Text, TextStyle, WHITE,
+    BLACK, ChartBuilder, Circle, Color, IntoDrawingArea, IntoFont, PathElement, Polygon, RGBColor, Rectangle,
+    SVGBackend, ShapeStyle, Text, TextStyle, WHITE,
 };
 use plotters::style::FontStyle;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -166,11 +178,7 @@ impl Series {
 
     /// A series with the given label, style and points.
     pub fn new(label: impl Into<String>, style: SeriesStyle, points: Vec<(f64, f64)>) -> Self {
-        Series {
-            label: label.into(),
-            points,
-            style,
-        }
+        Series { label: label.into(), points, style }
     }
 
     /// A series drawn as a line ([`SeriesStyle::Line`]).
@@ -210,10 +218,7 @@ impl Series {
 
     /// The non-empty runs of points between breaks, in order.
     pub fn segments(&self) -> Vec<&[(f64, f64)]> {
-        self.points
-            .split(|&point| Series::is_break(point))
-            .filter(|segment| !segment.is_empty())
-            .collect()
+        self.points.split(|&point| Series::is_break(point)).filter(|segment| !segment.is_empty()).collect()
     }
 }
 
@@ -232,11 +237,7 @@ pub struct Marker {
 impl Marker {
     /// A marker at `(x, y)` with the given label.
     pub fn new(label: impl Into<String>, x: f64, y: f64) -> Self {
-        Marker {
-            label: label.into(),
-            x,
-            y,
-        }
+        Marker { label: label.into(), x, y }
     }
 }
 
@@ -253,10 +254,7 @@ pub struct VLine {
 impl VLine {
     /// A vertical line at `x` with the given label.
     pub fn new(x: f64, label: impl Into<String>) -> Self {
-        VLine {
-            x,
-            label: label.into(),
-        }
+        VLine { x, label: label.into() }
     }
 }
 
@@ -291,11 +289,7 @@ pub struct Chart {
 
 impl Chart {
     /// An empty chart with linear axes, automatic ranges and no zero lines.
-    pub fn new(
-        title: impl Into<String>,
-        x_label: impl Into<String>,
-        y_label: impl Into<String>,
-    ) -> Self {
+    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
         Chart {
             title: title.into(),
             x_label: x_label.into(),
@@ -439,25 +433,14 @@ impl fmt::Display for FigureError {
             FigureError::NonFinite { item, index } => {
                 write!(f, "{item}: non-finite coordinate at index {index}")
             }
-            FigureError::NonPositiveOnLogAxis {
-                item,
-                index,
-                axis,
-                value,
-            } => write!(
+            FigureError::NonPositiveOnLogAxis { item, index, axis, value } => write!(
                 f,
                 "{item}: {axis} value {value} at index {index} is not positive, \
                  but the {axis} axis is logarithmic"
             ),
-            FigureError::InvalidRange {
-                axis,
-                range,
-                reason,
-            } => write!(
-                f,
-                "{axis} range ({}, {}) cannot be used: {reason}",
-                range.0, range.1
-            ),
+            FigureError::InvalidRange { axis, range, reason } => {
+                write!(f, "{axis} range ({}, {}) cannot be used: {reason}", range.0, range.1)
+            }
             FigureError::Backend(message) => write!(f, "SVG backend failure: {message}"),
         }
     }
@@ -515,11 +498,7 @@ fn validate(chart: &Chart) -> Result<(), FigureError> {
     }
     for axis in [Axis::X, Axis::Y] {
         if let Some(range) = chart.range(axis) {
-            let invalid = |reason| FigureError::InvalidRange {
-                axis,
-                range,
-                reason,
-            };
+            let invalid = |reason| FigureError::InvalidRange { axis, range, reason };
             if !(range.0.is_finite() && range.1.is_finite()) {
                 return Err(invalid("the limits must be finite"));
             }
@@ -541,10 +520,7 @@ fn check_point(
     item: impl Fn() -> ChartItem,
 ) -> Result<(), FigureError> {
     if !(x.is_finite() && y.is_finite()) {
-        return Err(FigureError::NonFinite {
-            item: item(),
-            index,
-        });
+        return Err(FigureError::NonFinite { item: item(), index });
     }
     check_value(chart, Axis::X, x, index, &item)?;
     check_value(chart, Axis::Y, y, index, &item)
@@ -558,18 +534,10 @@ fn check_value(
     item: impl Fn() -> ChartItem,
 ) -> Result<(), FigureError> {
     if !value.is_finite() {
-        return Err(FigureError::NonFinite {
-            item: item(),
-            index,
-        });
+        return Err(FigureError::NonFinite { item: item(), index });
     }
     if chart.scale(axis) == Scale::Log10 && value <= 0.0 {
-        return Err(FigureError::NonPositiveOnLogAxis {
-            item: item(),
-            index,
-            axis,
-            value,
-        });
+        return Err(FigureError::NonPositiveOnLogAxis { item: item(), index, axis, value });
     }
     Ok(())
 }
@@ -608,16 +576,10 @@ impl AxisPlan {
             });
         }
         let (major, minor) = match scale {
-            Scale::Linear => linear_ticks(low, high),
+            Scale::Linear => spaced_linear_ticks(low, high, axis),
             Scale::Log10 => log_ticks(low, high),
         };
-        Ok(AxisPlan {
-            scale,
-            low,
-            high,
-            major,
-            minor,
-        })
+        Ok(AxisPlan { scale, low, high, major, minor })
     }
 
     fn to_plot(&self, value: f64) -> f64 {
@@ -636,7 +598,6 @@ impl AxisPlan {
             .map(|(_, label)| label.clone())
             .unwrap_or_else(|| format!("{}", from_plot(self.scale, position)))
     }
-
 }
 
 impl Ranged for AxisPlan {
@@ -649,11 +610,7 @@ impl Ranged for AxisPlan {
     fn map(&self, position: &f64, limit: (i32, i32)) -> i32 {
         let fraction = (position - self.low) / (self.high - self.low);
         let length = f64::from(limit.1) - f64::from(limit.0);
-        let offset = if length >= 0.0 {
-            (length * fraction + 1e-3).floor()
-        } else {
-            (length * fraction - 1e-3).ceil()
-        };
+        let offset = if length >= 0.0 { (length * fraction + 1e-3).floor() } else { (length * fraction - 1e-3).ceil() };
         // `as` maps NaN to 0; the clamp keeps the sum within `i32`.
         limit.0.saturating_add(offset.clamp(-4e6, 4e6) as i32)
     }
@@ -716,21 +673,14 @@ fn auto_range(chart: &Chart, axis: Axis, scale: Scale) -> (f64, f64) {
 
 /// The smallest and largest data value along `axis` (in data units), counting only the
 /// points whose other coordinate lies in `other_range` when that is given.
-fn data_extent(
-    chart: &Chart,
-    axis: Axis,
-    other_range: Option<(f64, f64)>,
-) -> Option<(f64, f64)> {
+fn data_extent(chart: &Chart, axis: Axis, other_range: Option<(f64, f64)>) -> Option<(f64, f64)> {
     let pick = |(x, y): (f64, f64)| match axis {
         Axis::X => (x, y),
         Axis::Y => (y, x),
     };
     let visible = |other: f64| other_range.is_none_or(|(low, high)| other >= low && other <= high);
-    let series_points = chart
-        .series
-        .iter()
-        .flat_map(|series| series.points.iter().copied())
-        .filter(|&point| !Series::is_break(point));
+    let series_points =
+        chart.series.iter().flat_map(|series| series.points.iter().copied()).filter(|&point| !Series::is_break(point));
     let marker_points = chart.markers.iter().map(|marker| (marker.x, marker.y));
     let mut values: Vec<f64> = series_points
         .chain(marker_points)
@@ -756,9 +706,7 @@ struct Decimal {
 impl Decimal {
     /// The nearest `f64` (Rust's float parsing rounds correctly and deterministically).
     fn value(self) -> f64 {
-        format!("{}e{}", self.digits, self.exponent)
-            .parse()
-            .unwrap_or(f64::NAN)
+        format!("{}e{}", self.digits, self.exponent).parse().unwrap_or(f64::NAN)
     }
 
     /// Plain notation with exactly `decimals` digits after the point.
@@ -790,6 +738,12 @@ impl Decimal {
         format!("{sign}{digits}")
     }
 
+    /// The exponent of the leading digit: `floor(log10(|value|))` for a non-zero value.
+    fn magnitude(self) -> i32 {
+        let digit_count = self.digits.unsigned_abs().to_string().len() as i32;
+        self.exponent.saturating_add(digit_count - 1)
+    }
+
     /// The base-10 logarithm of the (positive) value, computed without forming the value,
     /// so that it is exact for powers of ten and cannot overflow.
     fn log10(self) -> f64 {
@@ -802,20 +756,12 @@ impl Decimal {
             return "0".to_owned();
         }
         let sign = if self.digits < 0 { "-" } else { "" };
-        let mut magnitude = self.digits.unsigned_abs();
-        let mut exponent = i64::from(self.exponent);
-        while magnitude % 10 == 0 {
-            magnitude /= 10;
-            exponent += 1;
-        }
-        let digits = magnitude.to_string();
-        exponent += digits.len() as i64 - 1;
+        let all_digits = self.digits.unsigned_abs().to_string();
+        let digits = all_digits.trim_end_matches('0');
+        let trailing_zeros = (all_digits.len() - digits.len()) as i64;
+        let exponent = i64::from(self.exponent) + trailing_zeros + digits.len() as i64 - 1;
         let (first, rest) = digits.split_at(1);
-        if rest.is_empty() {
-            format!("{sign}{first}e{exponent}")
-        } else {
-            format!("{sign}{first}.{rest}e{exponent}")
-        }
+        if rest.is_empty() { format!("{sign}{first}e{exponent}") } else { format!("{sign}{first}.{rest}e{exponent}") }
     }
 }
 
@@ -835,11 +781,7 @@ fn wants_scientific_log(positions: &[f64]) -> bool {
 
 /// Multiples `k × mantissa × 10^exponent` lying in `[low, high]` (with a little slack).
 fn multiples(low: f64, high: f64, mantissa: i64, exponent: i32) -> Vec<Decimal> {
-    let step = Decimal {
-        digits: mantissa,
-        exponent,
-    }
-    .value();
+    let step = Decimal { digits: mantissa, exponent }.value();
     let slack = (high - low) * 1e-9;
     let first = ((low - slack) / step).ceil();
     let last = ((high + slack) / step).floor();
@@ -847,10 +789,7 @@ fn multiples(low: f64, high: f64, mantissa: i64, exponent: i32) -> Vec<Decimal> 
         return Vec::new();
     }
     (first as i64..=last as i64)
-        .map(|k| Decimal {
-            digits: k * mantissa,
-            exponent,
-        })
+        .map(|k| Decimal { digits: k * mantissa, exponent })
         .filter(|tick| {
             let value = tick.value();
             value >= low - slack && value <= high + slack
@@ -858,23 +797,21 @@ fn multiples(low: f64, high: f64, mantissa: i64, exponent: i32) -> Vec<Decimal> 
         .collect()
 }
 
-/// Roughly six labelled ticks at 1, 2 or 5 times a power of ten, plus light grid lines.
-fn linear_ticks(low: f64, high: f64) -> (Vec<(f64, String)>, Vec<f64>) {
-    let raw_step = (high - low) / 6.0;
+/// About `target` labelled ticks at multiples of 1, 2 or 5 times a power of ten, plus
+/// light grid lines halfway between them.
+fn linear_ticks(low: f64, high: f64, target: f64) -> (Vec<(f64, String)>, Vec<f64>) {
+    let raw_step = (high - low) / target;
     if !(raw_step.is_finite() && raw_step > 0.0) {
         return (Vec::new(), Vec::new());
     }
     let mut exponent = raw_step.log10().floor() as i32;
-    let fraction = raw_step / Decimal {
-        digits: 1,
-        exponent,
-    }
-    .value();
-    let mantissa = if fraction < 1.5 {
+    let fraction = raw_step / Decimal { digits: 1, exponent }.value();
+    // Thresholds at the geometric means of neighbouring steps.
+    let mantissa = if fraction < std::f64::consts::SQRT_2 {
         1
-    } else if fraction < 3.5 {
+    } else if fraction < 10f64.sqrt() {
         2
-    } else if fraction < 7.5 {
+    } else if fraction < 50f64.sqrt() {
         5
     } else {
         exponent += 1;
@@ -893,21 +830,49 @@ fn linear_ticks(low: f64, high: f64) -> (Vec<(f64, String)>, Vec<f64>) {
         .map(Decimal::value)
         .collect();
     let values: Vec<f64> = major.iter().map(|tick| tick.value()).collect();
-    let scientific = wants_scientific(&values);
-    let decimals = u32::try_from(-exponent).unwrap_or(0);
-    let major = major
-        .into_iter()
-        .zip(values)
-        .map(|(tick, value)| {
-            let label = if scientific {
-                tick.scientific()
-            } else {
-                tick.plain(decimals)
-            };
-            (value, label)
+    let labels = if wants_scientific(&values) {
+        scientific_labels(&major, exponent)
+    } else {
+        let decimals = u32::try_from(-exponent).unwrap_or(0);
+        major.iter().map(|tick| tick.plain(decimals)).collect()
+    };
+    (values.into_iter().zip(labels).collect(), minor)
+}
+
+/// Scientific labels for evenly spaced ticks: all share the exponent of the largest tick
+/// and show as many decimals as the step (`10^step_exponent`) needs, e.g. `-0.8e6`,
+/// `1.0e6`, `1.2e6`.
+fn scientific_labels(ticks: &[Decimal], step_exponent: i32) -> Vec<String> {
+    let common = ticks.iter().filter(|tick| tick.digits != 0).map(|tick| tick.magnitude()).max().unwrap_or(0);
+    let decimals = u32::try_from(common - step_exponent).unwrap_or(0);
+    ticks
+        .iter()
+        .map(|tick| {
+            if tick.digits == 0 {
+                return "0".to_owned();
+            }
+            let mantissa = Decimal { digits: tick.digits, exponent: tick.exponent - common };
+            format!("{}e{common}", mantissa.plain(decimals))
         })
-        .collect();
-    (major, minor)
+        .collect()
+}
+
+/// Linear ticks for `axis`, with fewer of them on the x axis when their labels would
+/// otherwise crowd each other.
+fn spaced_linear_ticks(low: f64, high: f64, axis: Axis) -> (Vec<(f64, String)>, Vec<f64>) {
+    // A conservative estimate of the plot width: the figure less the widest y labels.
+    const PLOT_WIDTH: i32 = WIDTH as i32 - 200;
+    let mut ticks = linear_ticks(low, high, 5.0);
+    if axis == Axis::X {
+        for target in [3.5, 2.5, 1.5] {
+            let widest = ticks.0.iter().map(|(_, label)| text_width(label, TICK_SIZE)).max().unwrap_or(0);
+            if (widest + 16) * ticks.0.len() as i32 <= PLOT_WIDTH {
+                break;
+            }
+            ticks = linear_ticks(low, high, target);
+        }
+    }
+    ticks
 }
 
 /// `tick` rewritten with the given exponent when that is exact, for comparisons.
@@ -929,9 +894,7 @@ fn log_ticks(low: f64, high: f64) -> (Vec<(f64, String)>, Vec<f64>) {
     let decades_around = || (low.floor() as i32 - 1)..=(high.ceil() as i32);
     let mantissa_ticks = |mantissas: &[i64]| -> Vec<Decimal> {
         decades_around()
-            .flat_map(|exponent| {
-                mantissas.iter().map(move |&digits| Decimal { digits, exponent })
-            })
+            .flat_map(|exponent| mantissas.iter().map(move |&digits| Decimal { digits, exponent }))
             .filter(|tick| in_range(tick.log10()))
             .collect()
     };
@@ -940,17 +903,10 @@ fn log_ticks(low: f64, high: f64) -> (Vec<(f64, String)>, Vec<f64>) {
         // At least three decades: label decades, thinned to at most about eight labels.
         let count = (last_decade - first_decade) as i64 + 1;
         let stride = (count + 7) / 8;
-        let decades = (first_decade as i32..=last_decade as i32).map(|exponent| Decimal {
-            digits: 1,
-            exponent,
-        });
+        let decades = (first_decade as i32..=last_decade as i32).map(|exponent| Decimal { digits: 1, exponent });
         let (major, skipped): (Vec<Decimal>, Vec<Decimal>) =
             decades.partition(|tick| i64::from(tick.exponent).rem_euclid(stride) == 0);
-        let minor = if stride == 1 {
-            mantissa_ticks(&[2, 3, 4, 5, 6, 7, 8, 9])
-        } else {
-            skipped
-        };
+        let minor = if stride == 1 { mantissa_ticks(&[2, 3, 4, 5, 6, 7, 8, 9]) } else { skipped };
         (major, minor)
     } else {
         let one_two_five = mantissa_ticks(&[1, 2, 5]);
@@ -963,17 +919,13 @@ fn log_ticks(low: f64, high: f64) -> (Vec<(f64, String)>, Vec<f64>) {
 
     if major.len() < 2 {
         // Less than a factor of about two: linear ticks on the data values.
-        let (linear_major, linear_minor) = linear_ticks(10f64.powf(low), 10f64.powf(high));
+        let (linear_major, linear_minor) = linear_ticks(10f64.powf(low), 10f64.powf(high), 5.0);
         let major = linear_major
             .into_iter()
             .filter(|(value, _)| *value > 0.0)
             .map(|(value, label)| (value.log10(), label))
             .collect();
-        let minor = linear_minor
-            .into_iter()
-            .filter(|value| *value > 0.0)
-            .map(f64::log10)
-            .collect();
+        let minor = linear_minor.into_iter().filter(|value| *value > 0.0).map(f64::log10).collect();
         return (major, minor);
     }
 
@@ -982,11 +934,8 @@ fn log_ticks(low: f64, high: f64) -> (Vec<(f64, String)>, Vec<f64>) {
     let major = major
         .into_iter()
         .map(|tick| {
-            let label = if scientific {
-                tick.scientific()
-            } else {
-                tick.plain(u32::try_from(-tick.exponent).unwrap_or(0))
-            };
+            let label =
+                if scientific { tick.scientific() } else { tick.plain(u32::try_from(-tick.exponent).unwrap_or(0)) };
             (tick.log10(), label)
         })
         .collect();
@@ -1010,12 +959,7 @@ fn clip_segment(
     let dy = to.1 - from.1;
     let mut t_enter = 0.0_f64;
     let mut t_leave = 1.0_f64;
-    for (p, q) in [
-        (-dx, from.0 - x0),
-        (dx, x1 - from.0),
-        (-dy, from.1 - y0),
-        (dy, y1 - from.1),
-    ] {
+    for (p, q) in [(-dx, from.0 - x0), (dx, x1 - from.0), (-dy, from.1 - y0), (dy, y1 - from.1)] {
         if p == 0.0 {
             if q < 0.0 {
                 return None;
@@ -1045,9 +989,7 @@ fn clip_polyline(points: &[(f64, f64)], x: &AxisPlan, y: &AxisPlan) -> Vec<Vec<(
     for pair in points.windows(2) {
         match clip_segment(pair[0], pair[1], (x.low, x.high), (y.low, y.high)) {
             Some((start, end)) => {
-                let continues = current
-                    .last()
-                    .is_some_and(|last| last.0 == start.0 && last.1 == start.1);
+                let continues = current.last().is_some_and(|last| last.0 == start.0 && last.1 == start.1);
                 if !continues {
                     if current.len() >= 2 {
                         pieces.push(std::mem::take(&mut current));
@@ -1112,9 +1054,7 @@ fn text_style(size: f64, anchor: (HPos, VPos)) -> TextStyle<'static> {
 }
 
 fn styled_text(size: f64, style: FontStyle, anchor: (HPos, VPos)) -> TextStyle<'static> {
-    TextStyle::from((FONT, size, style).into_font())
-        .color(&BLACK)
-        .pos(Pos::new(anchor.0, anchor.1))
+    TextStyle::from((FONT, size, style).into_font()).color(&BLACK).pos(Pos::new(anchor.0, anchor.1))
 }
 
 /// A generous estimate of the rendered width of `text`, in pixels: the SVG font size is
@@ -1135,54 +1075,51 @@ struct LegendEntry {
     y: i32,
 }
 
-/// Places the legend entries in rows centred over `[left, right]`, starting at `top`.
+/// Places the legend entries centred over `[left, right]`, starting at `top`: in one row
+/// if they fit, otherwise in a grid of equally wide columns.
 fn layout_legend(chart: &Chart, left: i32, right: i32, top: i32) -> Vec<LegendEntry> {
-    let labelled: Vec<usize> = (0..chart.series.len())
-        .filter(|&index| !chart.series[index].label.is_empty())
-        .collect();
-    let entry_width =
-        |index: usize| LEGEND_SAMPLE_WIDTH + 6 + text_width(&chart.series[index].label, LEGEND_SIZE);
+    let labelled: Vec<usize> = (0..chart.series.len()).filter(|&index| !chart.series[index].label.is_empty()).collect();
+    let entry_width = |index: usize| LEGEND_SAMPLE_WIDTH + 6 + text_width(&chart.series[index].label, LEGEND_SIZE);
     let available = right - left;
-    let mut rows: Vec<Vec<usize>> = Vec::new();
-    let mut row_width = 0;
-    for index in labelled {
-        let width = entry_width(index);
-        match rows.last_mut() {
-            Some(row) if row_width + LEGEND_ENTRY_GAP + width <= available => {
-                row.push(index);
-                row_width += LEGEND_ENTRY_GAP + width;
-            }
-            _ => {
-                rows.push(vec![index]);
-                row_width = width;
-            }
-        }
+    let widths: Vec<i32> = labelled.iter().map(|&index| entry_width(index)).collect();
+    let one_row = widths.iter().sum::<i32>() + LEGEND_ENTRY_GAP * (widths.len() as i32 - 1);
+    let row_middle = |row: usize| top + row as i32 * LEGEND_ROW_HEIGHT + LEGEND_ROW_HEIGHT / 2;
+
+    if one_row <= available {
+        let mut x = left + (available - one_row) / 2;
+        return labelled
+            .iter()
+            .zip(widths)
+            .map(|(&series, width)| {
+                let entry = LegendEntry { series, x, y: row_middle(0) };
+                x += width + LEGEND_ENTRY_GAP;
+                entry
+            })
+            .collect();
     }
-    rows.truncate(MAX_LEGEND_ROWS);
-    let mut entries = Vec::new();
-    for (row_number, row) in rows.iter().enumerate() {
-        let total: i32 = row.iter().map(|&index| entry_width(index)).sum::<i32>()
-            + LEGEND_ENTRY_GAP * (row.len() as i32 - 1);
-        let mut x = left + ((available - total) / 2).max(0);
-        let y = top + row_number as i32 * LEGEND_ROW_HEIGHT + LEGEND_ROW_HEIGHT / 2;
-        for &index in row {
-            entries.push(LegendEntry { series: index, x, y });
-            x += entry_width(index) + LEGEND_ENTRY_GAP;
-        }
-    }
-    entries
+
+    let column_width = widths.iter().copied().max().unwrap_or(0).min(available);
+    let columns = ((available + LEGEND_ENTRY_GAP) / (column_width + LEGEND_ENTRY_GAP)).max(1);
+    let columns = columns as usize;
+    let grid_width = columns as i32 * (column_width + LEGEND_ENTRY_GAP) - LEGEND_ENTRY_GAP;
+    let grid_left = left + ((available - grid_width) / 2).max(0);
+    labelled
+        .into_iter()
+        .take(columns * MAX_LEGEND_ROWS)
+        .enumerate()
+        .map(|(position, series)| LegendEntry {
+            series,
+            x: grid_left + (position % columns) as i32 * (column_width + LEGEND_ENTRY_GAP),
+            y: row_middle(position / columns),
+        })
+        .collect()
 }
 
 fn draw_chart(root: &Root<'_>, chart: &Chart, x: &AxisPlan, y: &AxisPlan) -> DrawResult<()> {
     root.fill(&WHITE)?;
 
     // Horizontal layout: the y label area holds the rotated axis label and the tick labels.
-    let widest_tick = y
-        .major
-        .iter()
-        .map(|(_, label)| text_width(label, TICK_SIZE))
-        .max()
-        .unwrap_or(0);
+    let widest_tick = y.major.iter().map(|(_, label)| text_width(label, TICK_SIZE)).max().unwrap_or(0);
     let y_label_area = text_height(AXIS_LABEL_SIZE) + 10 + widest_tick + 12;
     let plot_left = OUTER_MARGIN + y_label_area;
     let plot_right = WIDTH as i32 - RIGHT_MARGIN;
@@ -1191,11 +1128,7 @@ fn draw_chart(root: &Root<'_>, chart: &Chart, x: &AxisPlan, y: &AxisPlan) -> Dra
     let title_top = OUTER_MARGIN;
     let legend_top = title_top + TITLE_HEIGHT;
     let legend = layout_legend(chart, plot_left, plot_right, legend_top);
-    let legend_rows = legend
-        .iter()
-        .map(|entry| (entry.y - legend_top) / LEGEND_ROW_HEIGHT + 1)
-        .max()
-        .unwrap_or(0);
+    let legend_rows = legend.iter().map(|entry| (entry.y - legend_top) / LEGEND_ROW_HEIGHT + 1).max().unwrap_or(0);
     let header_height = legend_top + legend_rows * LEGEND_ROW_HEIGHT + 4;
 
     root.draw(&Text::new(
@@ -1240,19 +1173,128 @@ fn draw_chart(root: &Root<'_>, chart: &Chart, x: &AxisPlan, y: &AxisPlan) -> Dra
     if chart.zero_lines {
         draw_zero_lines(&plot, x, y)?;
     }
-    for vline in &chart.vlines {
-        draw_vline(root, &plot, x, y, vline, &y_pixels)?;
+    // Everything drawn is remembered in pixels, so that annotations can avoid it.
+    let mut drawn: Vec<PixelSegment> = Vec::new();
+    let vline_pixels: Vec<Option<i32>> = chart.vlines.iter().map(|vline| vline_pixel(&plot, x, y, vline)).collect();
+    for px in vline_pixels.iter().flatten() {
+        draw_vline(root, *px, &y_pixels)?;
+        let px = f64::from(*px);
+        drawn.push(((px, f64::from(y_pixels.start)), (px, f64::from(y_pixels.end))));
     }
     for (index, series) in chart.series.iter().enumerate() {
-        draw_series(&plot, x, y, series, index)?;
+        draw_series(&plot, x, y, series, index, &mut drawn)?;
     }
+    let mut marker_pixels = Vec::new();
     for marker in &chart.markers {
-        draw_marker(root, &plot, x, y, marker, &x_pixels, &y_pixels)?;
+        let at = draw_marker(root, &plot, x, y, marker)?;
+        if let Some((px, py)) = at {
+            drawn.push(((f64::from(px), f64::from(py)), (f64::from(px), f64::from(py))));
+        }
+        marker_pixels.push(at);
     }
-    for vline in &chart.vlines {
-        draw_vline_label(root, &plot, x, y, vline, &x_pixels, &y_pixels)?;
+
+    // Annotations last, on top of everything: marker labels first, as they belong next
+    // to their symbol, then the labels of the vertical lines.
+    let mut notes = NotePlacer::new(&x_pixels, &y_pixels, drawn);
+    for (marker, at) in chart.markers.iter().zip(marker_pixels) {
+        if let (Some((px, py)), false) = (at, marker.label.is_empty()) {
+            let gap = MARKER_RADIUS + 4;
+            let candidates = [
+                ((px + gap, py - gap), (HPos::Left, VPos::Bottom)),
+                ((px - gap, py - gap), (HPos::Right, VPos::Bottom)),
+                ((px + gap, py + gap), (HPos::Left, VPos::Top)),
+                ((px - gap, py + gap), (HPos::Right, VPos::Top)),
+                ((px + gap + 2, py), (HPos::Left, VPos::Center)),
+                ((px - gap - 2, py), (HPos::Right, VPos::Center)),
+            ];
+            let (at, anchor) = notes.place(&marker.label, &candidates);
+            draw_note(root, &marker.label, at, anchor)?;
+        }
+    }
+    for (vline, px) in chart.vlines.iter().zip(vline_pixels) {
+        if let (Some(px), false) = (px, vline.label.is_empty()) {
+            // At the top of the line, on either side, moving down if that is crowded.
+            let candidates: Vec<NoteSpot> = (0..4)
+                .flat_map(|row| {
+                    let text_y = y_pixels.start + 6 + row * (text_height(NOTE_SIZE) + 8);
+                    [((px + 6, text_y), (HPos::Left, VPos::Top)), ((px - 6, text_y), (HPos::Right, VPos::Top))]
+                })
+                .collect();
+            let (at, anchor) = notes.place(&vline.label, &candidates);
+            draw_note(root, &vline.label, at, anchor)?;
+        }
     }
     Ok(())
+}
+
+/// A pixel rectangle `(left, top, right, bottom)`.
+type Boxed = (i32, i32, i32, i32);
+
+/// A drawn piece of data in pixels: a line segment, or a dot as a zero-length segment.
+type PixelSegment = ((f64, f64), (f64, f64));
+
+/// A text position with its anchor.
+type NoteSpot = ((i32, i32), (HPos, VPos));
+
+/// Chooses positions for annotations: inside the plot area, clear of the annotations
+/// placed before, and over as little data as possible.
+struct NotePlacer {
+    bounds: Boxed,
+    data: Vec<PixelSegment>,
+    taken: Vec<Boxed>,
+}
+
+impl NotePlacer {
+    fn new(x_pixels: &Range<i32>, y_pixels: &Range<i32>, data: Vec<PixelSegment>) -> Self {
+        NotePlacer { bounds: (x_pixels.start, y_pixels.start, x_pixels.end, y_pixels.end), data, taken: Vec::new() }
+    }
+
+    /// Picks one of `candidates` and reserves its box. Candidates are ranked by, in turn:
+    /// lying inside the plot area, not overlapping an earlier annotation, the number of
+    /// drawn segments and dots under the box, and their order in the list. Without
+    /// candidates the answer is the top left corner of the plot area.
+    fn place(&mut self, text: &str, candidates: &[NoteSpot]) -> NoteSpot {
+        let bounds = self.bounds;
+        let inside = |b: Boxed| b.0 >= bounds.0 && b.1 >= bounds.1 && b.2 <= bounds.2 && b.3 <= bounds.3;
+        let free = |b: Boxed| self.taken.iter().all(|t| b.2 <= t.0 || t.2 <= b.0 || b.3 <= t.1 || t.3 <= b.1);
+        let crossings = |b: Boxed| {
+            let xs = (f64::from(b.0), f64::from(b.2));
+            let ys = (f64::from(b.1), f64::from(b.3));
+            self.data.iter().filter(|(from, to)| clip_segment(*from, *to, xs, ys).is_some()).count()
+        };
+        let best = candidates
+            .iter()
+            .enumerate()
+            .map(|(order, &(at, anchor))| {
+                let b = note_box(text, at, anchor);
+                ((!inside(b), !free(b), crossings(b), order), (at, anchor), b)
+            })
+            .min_by_key(|(score, _, _)| *score);
+        match best {
+            Some((_, spot, b)) => {
+                self.taken.push(b);
+                spot
+            }
+            None => ((bounds.0, bounds.1), (HPos::Left, VPos::Top)),
+        }
+    }
+}
+
+/// The background box of an annotation written at `at` with the given anchor.
+fn note_box(text: &str, at: (i32, i32), anchor: (HPos, VPos)) -> Boxed {
+    let width = text_width(text, NOTE_SIZE);
+    let height = text_height(NOTE_SIZE);
+    let left = match anchor.0 {
+        HPos::Left => at.0,
+        HPos::Center => at.0 - width / 2,
+        HPos::Right => at.0 - width,
+    };
+    let top = match anchor.1 {
+        VPos::Top => at.1,
+        VPos::Center => at.1 - height / 2,
+        VPos::Bottom => at.1 - height,
+    };
+    (left - 3, top - 2, left + width + 3, top + height + 2)
 }
 
 fn draw_legend_entry(root: &Root<'_>, chart: &Chart, entry: &LegendEntry) -> DrawResult<()> {
@@ -1260,10 +1302,7 @@ fn draw_legend_entry(root: &Root<'_>, chart: &Chart, entry: &LegendEntry) -> Dra
     let colour = rgb(entry.series);
     let (left, middle, right) = (entry.x, entry.x + LEGEND_SAMPLE_WIDTH / 2, entry.x + LEGEND_SAMPLE_WIDTH);
     if series.style != SeriesStyle::Points {
-        root.draw(&PathElement::new(
-            vec![(left, entry.y), (right, entry.y)],
-            colour.stroke_width(LINE_WIDTH),
-        ))?;
+        root.draw(&PathElement::new(vec![(left, entry.y), (right, entry.y)], colour.stroke_width(LINE_WIDTH)))?;
     }
     if series.style != SeriesStyle::Line {
         root.draw(&Circle::new((middle, entry.y), DOT_RADIUS + 1, colour.filled()))?;
@@ -1280,13 +1319,7 @@ fn draw_frame(root: &Root<'_>, x_pixels: &Range<i32>, y_pixels: &Range<i32>) -> 
     let (left, right) = (x_pixels.start - 1, x_pixels.end);
     let (top, bottom) = (y_pixels.start, y_pixels.end);
     root.draw(&PathElement::new(
-        vec![
-            (left, top),
-            (right, top),
-            (right, bottom),
-            (left, bottom),
-            (left, top),
-        ],
+        vec![(left, top), (right, top), (right, bottom), (left, bottom), (left, top)],
         ShapeStyle::from(&BLACK),
     ))
 }
@@ -1294,12 +1327,10 @@ fn draw_frame(root: &Root<'_>, x_pixels: &Range<i32>, y_pixels: &Range<i32>) -> 
 fn draw_zero_lines(plot: &Plot<'_, '_>, x: &AxisPlan, y: &AxisPlan) -> DrawResult<()> {
     let style = BLACK.mix(0.55).stroke_width(1);
     if y.scale == Scale::Linear && y.low < 0.0 && y.high > 0.0 {
-        plot.plotting_area()
-            .draw(&PathElement::new(vec![(x.low, 0.0), (x.high, 0.0)], style))?;
+        plot.plotting_area().draw(&PathElement::new(vec![(x.low, 0.0), (x.high, 0.0)], style))?;
     }
     if x.scale == Scale::Linear && x.low < 0.0 && x.high > 0.0 {
-        plot.plotting_area()
-            .draw(&PathElement::new(vec![(0.0, y.low), (0.0, y.high)], style))?;
+        plot.plotting_area().draw(&PathElement::new(vec![(0.0, y.low), (0.0, y.high)], style))?;
     }
     Ok(())
 }
@@ -1310,21 +1341,25 @@ fn draw_series(
     y: &AxisPlan,
     series: &Series,
     index: usize,
+    drawn: &mut Vec<PixelSegment>,
 ) -> DrawResult<()> {
     let colour = rgb(index);
     let area = plot.plotting_area();
+    let pixel = |point: &(f64, f64)| {
+        let (px, py) = plot.backend_coord(point);
+        (f64::from(px), f64::from(py))
+    };
     for segment in series.segments() {
-        let points: Vec<(f64, f64)> = segment
-            .iter()
-            .map(|&(px, py)| (x.to_plot(px), y.to_plot(py)))
-            .collect();
+        let points: Vec<(f64, f64)> = segment.iter().map(|&(px, py)| (x.to_plot(px), y.to_plot(py))).collect();
         if series.style != SeriesStyle::Points {
             for piece in clip_polyline(&points, x, y) {
+                drawn.extend(piece.windows(2).map(|pair| (pixel(&pair[0]), pixel(&pair[1]))));
                 area.draw(&PathElement::new(piece, colour.stroke_width(LINE_WIDTH)))?;
             }
         }
         if series.style != SeriesStyle::Line {
             for &point in points.iter().filter(|(px, py)| x.contains(*px) && y.contains(*py)) {
+                drawn.push((pixel(&point), pixel(&point)));
                 area.draw(&Circle::new(point, DOT_RADIUS, colour.filled()))?;
             }
         }
@@ -1332,18 +1367,17 @@ fn draw_series(
     Ok(())
 }
 
+/// Draws the marker's diamond; returns its pixel position if it is in range.
 fn draw_marker(
     root: &Root<'_>,
     plot: &Plot<'_, '_>,
     x: &AxisPlan,
     y: &AxisPlan,
     marker: &Marker,
-    x_pixels: &Range<i32>,
-    y_pixels: &Range<i32>,
-) -> DrawResult<()> {
+) -> DrawResult<Option<(i32, i32)>> {
     let position = (x.to_plot(marker.x), y.to_plot(marker.y));
     if !(x.contains(position.0) && y.contains(position.1)) {
-        return Ok(());
+        return Ok(None);
     }
     let (px, py) = plot.backend_coord(&position);
     let r = MARKER_RADIUS;
@@ -1352,94 +1386,31 @@ fn draw_marker(
     let mut rim = diamond;
     rim.push((px, py - r));
     root.draw(&PathElement::new(rim, WHITE.stroke_width(1)))?;
-    if marker.label.is_empty() {
-        return Ok(());
-    }
-
-    // Label up and to the right of the symbol, flipped to stay inside the plot area.
-    let width = text_width(&marker.label, NOTE_SIZE);
-    let height = text_height(NOTE_SIZE);
-    let gap = r + 4;
-    let to_right = px + gap + width <= x_pixels.end - 2;
-    let above = py - gap - height >= y_pixels.start + 2;
-    let text_x = if to_right { px + gap } else { px - gap };
-    let text_y = if above { py - gap } else { py + gap };
-    let anchor = (
-        if to_right { HPos::Left } else { HPos::Right },
-        if above { VPos::Bottom } else { VPos::Top },
-    );
-    draw_note(root, &marker.label, (text_x, text_y), anchor)
+    Ok(Some((px, py)))
 }
 
 /// Writes a short annotation on a translucent white box so that it stays readable over
 /// grid lines and data.
 fn draw_note(root: &Root<'_>, text: &str, at: (i32, i32), anchor: (HPos, VPos)) -> DrawResult<()> {
-    let width = text_width(text, NOTE_SIZE);
-    let height = text_height(NOTE_SIZE);
-    let left = match anchor.0 {
-        HPos::Left => at.0,
-        HPos::Center => at.0 - width / 2,
-        HPos::Right => at.0 - width,
-    };
-    let top = match anchor.1 {
-        VPos::Top => at.1,
-        VPos::Center => at.1 - height / 2,
-        VPos::Bottom => at.1 - height,
-    };
-    root.draw(&Rectangle::new(
-        [(left - 3, top - 2), (left + width + 3, top + height + 2)],
-        WHITE.mix(0.85).filled(),
-    ))?;
+    let (left, top, right, bottom) = note_box(text, at, anchor);
+    root.draw(&Rectangle::new([(left, top), (right, bottom)], WHITE.mix(0.85).filled()))?;
     root.draw(&Text::new(text, at, text_style(NOTE_SIZE, anchor)))
 }
 
+/// The pixel column of a vertical line, if it is in range.
 fn vline_pixel(plot: &Plot<'_, '_>, x: &AxisPlan, y: &AxisPlan, vline: &VLine) -> Option<i32> {
     let position = x.to_plot(vline.x);
-    x.contains(position)
-        .then(|| plot.backend_coord(&(position, y.low)).0)
+    x.contains(position).then(|| plot.backend_coord(&(position, y.low)).0)
 }
 
-fn draw_vline(
-    root: &Root<'_>,
-    plot: &Plot<'_, '_>,
-    x: &AxisPlan,
-    y: &AxisPlan,
-    vline: &VLine,
-    y_pixels: &Range<i32>,
-) -> DrawResult<()> {
-    let Some(px) = vline_pixel(plot, x, y, vline) else {
-        return Ok(());
-    };
+/// Draws a vertical reference line at pixel column `px` as a dashed line.
+fn draw_vline(root: &Root<'_>, px: i32, y_pixels: &Range<i32>) -> DrawResult<()> {
     root.draw(&DashedPathElement::new(
         vec![(px, y_pixels.start), (px, y_pixels.end)],
         7,
         5,
         REFERENCE_COLOUR.stroke_width(LINE_WIDTH),
     ))
-}
-
-fn draw_vline_label(
-    root: &Root<'_>,
-    plot: &Plot<'_, '_>,
-    x: &AxisPlan,
-    y: &AxisPlan,
-    vline: &VLine,
-    x_pixels: &Range<i32>,
-    y_pixels: &Range<i32>,
-) -> DrawResult<()> {
-    let Some(px) = vline_pixel(plot, x, y, vline) else {
-        return Ok(());
-    };
-    if vline.label.is_empty() {
-        return Ok(());
-    }
-    let to_right = px + 6 + text_width(&vline.label, NOTE_SIZE) <= x_pixels.end - 2;
-    let (text_x, h_pos) = if to_right {
-        (px + 6, HPos::Left)
-    } else {
-        (px - 6, HPos::Right)
-    };
-    draw_note(root, &vline.label, (text_x, y_pixels.start + 6), (h_pos, VPos::Top))
 }
 
 #[cfg(test)]
@@ -1466,11 +1437,17 @@ mod tests {
 
     #[test]
     fn linear_ticks_are_nice() {
-        let (major, minor) = linear_ticks(-0.05, 1.05);
+        let (major, minor) = linear_ticks(-0.05, 1.05, 5.0);
         assert_eq!(labels(&major), ["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"]);
-        assert!(!minor.is_empty());
-        let (major, _) = linear_ticks(0.0, 2.5e7);
-        assert_eq!(labels(&major), ["0", "5e6", "1e7", "1.5e7", "2e7", "2.5e7"]);
+        assert_eq!(minor.len(), 5);
+        let (major, _) = linear_ticks(0.0, 2.5e7, 5.0);
+        assert_eq!(labels(&major), ["0", "0.5e7", "1.0e7", "1.5e7", "2.0e7", "2.5e7"]);
+        let (major, _) = linear_ticks(-1.6e6, 2e5, 5.0);
+        assert_eq!(labels(&major), ["-1.5e6", "-1.0e6", "-0.5e6", "0"]);
+        let (major, _) = linear_ticks(-5e-4, 5e-4, 5.0);
+        assert_eq!(labels(&major), ["-4e-4", "-2e-4", "0", "2e-4", "4e-4"]);
+        let (major, _) = linear_ticks(0.9, 1.1, 5.0);
+        assert_eq!(labels(&major), ["0.90", "0.95", "1.00", "1.05", "1.10"]);
     }
 
     #[test]
@@ -1490,25 +1467,9 @@ mod tests {
 
     #[test]
     fn clipping_keeps_inner_points_exact_and_splits_outside_runs() {
-        let x = AxisPlan {
-            scale: Scale::Linear,
-            low: 0.0,
-            high: 1.0,
-            major: Vec::new(),
-            minor: Vec::new(),
-        };
-        let y = AxisPlan {
-            scale: Scale::Linear,
-            low: 0.0,
-            high: 1.0,
-            major: Vec::new(),
-            minor: Vec::new(),
-        };
-        let pieces = clip_polyline(
-            &[(0.1, 0.5), (0.3, 0.5), (0.5, 2.0), (0.7, 0.5), (0.9, 0.5)],
-            &x,
-            &y,
-        );
+        let x = AxisPlan { scale: Scale::Linear, low: 0.0, high: 1.0, major: Vec::new(), minor: Vec::new() };
+        let y = AxisPlan { scale: Scale::Linear, low: 0.0, high: 1.0, major: Vec::new(), minor: Vec::new() };
+        let pieces = clip_polyline(&[(0.1, 0.5), (0.3, 0.5), (0.5, 2.0), (0.7, 0.5), (0.9, 0.5)], &x, &y);
         assert_eq!(pieces.len(), 2);
         assert_eq!(pieces[0][0], (0.1, 0.5));
         assert_eq!(pieces[0][1], (0.3, 0.5));

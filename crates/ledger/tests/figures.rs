@@ -3,8 +3,7 @@
 use std::path::PathBuf;
 
 use ledger::figures::{
-    Axis, Chart, ChartItem, FigureError, Marker, PALETTE, Scale, Series, SeriesStyle, VLine,
-    render_svg, series_colour,
+    Axis, Chart, ChartItem, FigureError, Marker, PALETTE, Scale, Series, SeriesStyle, VLine, render_svg, series_colour,
 };
 
 /// The `stroke` attribute plotters writes for series number `index`.
@@ -31,9 +30,7 @@ fn polylines_of(svg: &str, index: usize) -> Vec<usize> {
 fn dots_of(svg: &str, index: usize) -> usize {
     let (r, g, b) = series_colour(index);
     let fill = format!("fill=\"#{r:02X}{g:02X}{b:02X}\"");
-    svg.lines()
-        .filter(|line| line.starts_with("<circle") && line.contains(&fill))
-        .count()
+    svg.lines().filter(|line| line.starts_with("<circle") && line.contains(&fill)).count()
 }
 
 /// The text content of every `<text>` element, in document order.
@@ -65,46 +62,35 @@ fn sampled(count: usize, f: impl Fn(f64) -> f64, from: f64, to: f64) -> Vec<(f64
 
 /// A chart like the paper's damping-against-speed figure.
 fn damping_chart() -> Chart {
-    Chart::new(
-        "Wheelset damping against forward speed",
-        "forward speed V (m/s)",
-        "damping ratio ζ",
-    )
-    .with_series(Series::line(
-        "rigid wheelset",
-        sampled(60, |v| 0.32 * (-v / 18.0).exp() - 0.04, 0.0, 60.0),
-    ))
-    .with_series(Series::line_with_points(
-        "with yaw stiffness",
-        sampled(13, |v| 0.25 * (-v / 30.0).exp() - 0.02 * (v / 60.0), 0.0, 60.0),
-    ))
-    .with_series(Series::points(
-        "Wickens (1965), table 2",
-        vec![(10.0, 0.14), (20.0, 0.09), (30.0, 0.055), (40.0, 0.03)],
-    ))
-    .with_marker(Marker::new("paper's example", 20.0, 0.32 * (-20.0f64 / 18.0).exp() - 0.04))
-    .with_vline(VLine::new(37.4, "critical speed 37.4 m/s"))
-    .with_zero_lines(true)
+    Chart::new("Wheelset damping against forward speed", "forward speed V (m/s)", "damping ratio ζ")
+        .with_series(Series::line("rigid wheelset", sampled(60, |v| 0.32 * (-v / 18.0).exp() - 0.04, 0.0, 60.0)))
+        .with_series(Series::line_with_points(
+            "with yaw stiffness",
+            sampled(13, |v| 0.25 * (-v / 30.0).exp() - 0.02 * (v / 60.0), 0.0, 60.0),
+        ))
+        .with_series(Series::points(
+            "Wickens (1965), table 2",
+            vec![(10.0, 0.14), (20.0, 0.09), (30.0, 0.055), (40.0, 0.03)],
+        ))
+        .with_marker(Marker::new("paper's example", 20.0, 0.32 * (-20.0f64 / 18.0).exp() - 0.04))
+        .with_vline(VLine::new(37.4, "critical speed 37.4 m/s"))
+        .with_zero_lines(true)
 }
 
 /// A chart with a logarithmic x axis over four decades.
 fn log_chart() -> Chart {
-    Chart::new(
-        "Critical speed against conicity",
-        "effective conicity λ",
-        "critical speed (m/s)",
-    )
-    .with_x_scale(Scale::Log10)
-    .with_series(Series::line(
-        "theory",
-        (0..=40)
-            .map(|i| {
-                let conicity = 10f64.powf(-3.0 + 4.0 * f64::from(i) / 40.0);
-                (conicity, 20.0 / conicity.sqrt())
-            })
-            .collect(),
-    ))
-    .with_y_scale(Scale::Log10)
+    Chart::new("Critical speed against conicity", "effective conicity λ", "critical speed (m/s)")
+        .with_x_scale(Scale::Log10)
+        .with_series(Series::line(
+            "theory",
+            (0..=40)
+                .map(|i| {
+                    let conicity = 10f64.powf(-3.0 + 4.0 * f64::from(i) / 40.0);
+                    (conicity, 20.0 / conicity.sqrt())
+                })
+                .collect(),
+        ))
+        .with_y_scale(Scale::Log10)
 }
 
 fn target_dir() -> PathBuf {
@@ -116,16 +102,8 @@ fn target_dir() -> PathBuf {
 #[test]
 fn writes_example_figures() {
     let dir = target_dir();
-    std::fs::write(
-        dir.join("figure-example.svg"),
-        render_svg(&damping_chart()).unwrap(),
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("figure-example-log.svg"),
-        render_svg(&log_chart()).unwrap(),
-    )
-    .unwrap();
+    std::fs::write(dir.join("figure-example.svg"), render_svg(&damping_chart()).unwrap()).unwrap();
+    std::fs::write(dir.join("figure-example-log.svg"), render_svg(&log_chart()).unwrap()).unwrap();
 }
 
 /// The corners `(left, top, right, bottom)` of the plot frame: the closed black polyline.
@@ -133,9 +111,7 @@ fn frame(svg: &str) -> (i32, i32, i32, i32) {
     let line = svg
         .lines()
         .find(|line| {
-            line.starts_with("<polyline")
-                && line.contains("stroke=\"#000000\"")
-                && line.matches(',').count() == 5
+            line.starts_with("<polyline") && line.contains("stroke=\"#000000\"") && line.matches(',').count() == 5
         })
         .expect("the frame polyline");
     let start = line.find("points=\"").unwrap() + 8;
@@ -191,10 +167,7 @@ fn line_chart_shows_title_labels_ticks_and_one_polyline_per_line() {
         "0.00",
         "0.25",
     ] {
-        assert!(
-            texts.iter().any(|text| text == expected),
-            "missing text {expected:?} in {texts:?}"
-        );
+        assert!(texts.iter().any(|text| text == expected), "missing text {expected:?} in {texts:?}");
     }
     // Tick labels come from exact decimals, never from float noise.
     assert!(texts.iter().all(|text| !text.contains("0000000")));
@@ -251,17 +224,15 @@ fn rendering_is_reproducible() {
 
 #[test]
 fn log_x_chart_labels_decades() {
-    let chart = Chart::new("Log x", "conicity", "speed")
-        .with_x_scale(Scale::Log10)
-        .with_series(Series::line(
-            "curve",
-            (0..=30)
-                .map(|i| {
-                    let x = 10f64.powf(-3.0 + f64::from(i) / 10.0);
-                    (x, 1.0 / x.sqrt())
-                })
-                .collect(),
-        ));
+    let chart = Chart::new("Log x", "conicity", "speed").with_x_scale(Scale::Log10).with_series(Series::line(
+        "curve",
+        (0..=30)
+            .map(|i| {
+                let x = 10f64.powf(-3.0 + f64::from(i) / 10.0);
+                (x, 1.0 / x.sqrt())
+            })
+            .collect(),
+    ));
     let svg = render_svg(&chart).unwrap();
     let texts = texts(&svg);
     for decade in ["0.001", "0.01", "0.1", "1"] {
@@ -278,8 +249,7 @@ fn log_x_chart_labels_decades() {
             let (x0, y0) = points.first()?.split_once(',')?;
             let (x1, y1) = points.get(1)?.trim_end_matches("\"/>").split_once(',')?;
             // Vertical five-pixel tick marks below the x axis.
-            (x0 == x1 && y1.parse::<i32>().ok()? - y0.parse::<i32>().ok()? == 5)
-                .then(|| x0.parse().ok())?
+            (x0 == x1 && y1.parse::<i32>().ok()? - y0.parse::<i32>().ok()? == 5).then(|| x0.parse().ok())?
         })
         .collect();
     assert_eq!(tick_xs.len(), 4, "{tick_xs:?}");
@@ -296,19 +266,14 @@ fn marker_and_vertical_line_are_drawn_with_labels() {
     let svg = render_svg(&chart).unwrap();
     let texts = texts(&svg);
     // plotters escapes the apostrophe.
-    assert!(
-        texts.iter().any(|text| text == "paper&apos;s example" || text == "paper's example"),
-        "{texts:?}"
-    );
+    assert!(texts.iter().any(|text| text == "paper&apos;s example" || text == "paper's example"), "{texts:?}");
     assert!(texts.iter().any(|text| text == "critical speed"));
     // The marker is a black diamond (the only polygon), the line a row of dashes.
     let diamonds: Vec<&str> = svg.lines().filter(|line| line.starts_with("<polygon")).collect();
     assert_eq!(diamonds.len(), 1);
     assert!(diamonds[0].contains("fill=\"#000000\""));
-    let dashes = svg
-        .lines()
-        .filter(|line| line.starts_with("<polyline") && line.contains("stroke=\"#555555\""))
-        .count();
+    let dashes =
+        svg.lines().filter(|line| line.starts_with("<polyline") && line.contains("stroke=\"#555555\"")).count();
     assert!(dashes >= 10, "{dashes} dashes");
     // Markers and lines are not legend entries.
     assert_eq!(polylines_of(&svg, 0), vec![2, 3]);
@@ -360,14 +325,14 @@ fn single_points_and_constant_data_get_a_usable_range() {
     ] {
         let chart = Chart::new("Degenerate", "x", "y").with_series(Series::points("p", points));
         let svg = render_svg(&chart).unwrap();
-        // Both axes still carry at least two tick labels besides the three titles.
-        assert!(texts(&svg).len() >= 3 + 4 + 1, "{:?}", texts(&svg));
+        // Title, two axis labels, one legend entry and at least two ticks per axis.
+        assert!(texts(&svg).len() >= 8, "{:?}", texts(&svg));
     }
     let log = Chart::new("Degenerate log", "x", "y")
         .with_x_scale(Scale::Log10)
         .with_y_scale(Scale::Log10)
         .with_series(Series::points("p", vec![(5.0, 5.0)]));
-    assert!(texts(&render_svg(&log).unwrap()).len() >= 3 + 4 + 1);
+    assert!(texts(&render_svg(&log).unwrap()).len() >= 8);
 }
 
 #[test]
@@ -395,13 +360,7 @@ fn non_finite_data_are_errors_naming_the_series_and_index() {
             .with_series(Series::line("good", vec![(0.0, 0.0), (1.0, 1.0)]))
             .with_series(Series::line("bad", vec![(0.0, 0.0), Series::BREAK, (1.0, bad)]));
         let error = render_svg(&chart).unwrap_err();
-        assert_eq!(
-            error,
-            FigureError::NonFinite {
-                item: ChartItem::Series("bad".into()),
-                index: 2
-            }
-        );
+        assert_eq!(error, FigureError::NonFinite { item: ChartItem::Series("bad".into()), index: 2 });
         assert!(error.to_string().contains("series \"bad\""), "{error}");
         assert!(error.to_string().contains("index 2"), "{error}");
     }
@@ -410,10 +369,7 @@ fn non_finite_data_are_errors_naming_the_series_and_index() {
         .with_marker(Marker::new("example", f64::NAN, 1.0));
     assert_eq!(
         render_svg(&marker),
-        Err(FigureError::NonFinite {
-            item: ChartItem::Marker("example".into()),
-            index: 0
-        })
+        Err(FigureError::NonFinite { item: ChartItem::Marker("example".into()), index: 0 })
     );
 }
 
@@ -457,10 +413,7 @@ fn log_axes_reject_non_positive_values() {
         .with_y_scale(Scale::Log10)
         .with_series(Series::line("ok", vec![(1.0, 1.0), (2.0, 3.0)]))
         .with_y_range(0.0, 10.0);
-    assert!(matches!(
-        render_svg(&range),
-        Err(FigureError::InvalidRange { axis: Axis::Y, .. })
-    ));
+    assert!(matches!(render_svg(&range), Err(FigureError::InvalidRange { axis: Axis::Y, .. })));
 }
 
 #[test]
@@ -472,18 +425,19 @@ fn invalid_explicit_ranges_are_errors() {
             Err(FigureError::InvalidRange { axis: Axis::X, .. })
         ));
     }
-    let huge = Chart::new("Huge", "x", "y")
-        .with_series(Series::line("s", vec![(-f64::MAX, 0.0), (f64::MAX, 1.0)]));
-    assert!(matches!(
-        render_svg(&huge),
-        Err(FigureError::InvalidRange { axis: Axis::X, .. })
-    ));
+    let huge = Chart::new("Huge", "x", "y").with_series(Series::line("s", vec![(-f64::MAX, 0.0), (f64::MAX, 1.0)]));
+    assert!(matches!(render_svg(&huge), Err(FigureError::InvalidRange { axis: Axis::X, .. })));
 }
 
 /// A small deterministic generator, so that the fuzz test needs no extra dependency.
 struct Lcg(u64);
 
 impl Lcg {
+    /// A number in `0..n`.
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+
     fn next(&mut self) -> u64 {
         self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         self.0 >> 11
@@ -526,36 +480,26 @@ fn odd_inputs_never_panic() {
     let mut errors = std::collections::BTreeMap::new();
     for case in 0..1000 {
         let mut chart = Chart::new(format!("case {case}"), "x", "y")
-            .with_x_scale(scales[(random.next() % 2) as usize])
-            .with_y_scale(scales[(random.next() % 2) as usize])
-            .with_zero_lines(random.next() % 2 == 0);
-        for s in 0..(random.next() % 4) {
-            let count = random.next() % 6;
+            .with_x_scale(scales[(random.below(2)) as usize])
+            .with_y_scale(scales[(random.below(2)) as usize])
+            .with_zero_lines(random.below(2) == 0);
+        for s in 0..(random.below(4)) {
+            let count = random.below(6);
             let points = (0..count)
-                .map(|_| {
-                    if random.next() % 10 == 0 {
-                        Series::BREAK
-                    } else {
-                        (random.value(), random.value())
-                    }
-                })
+                .map(|_| if random.below(10) == 0 { Series::BREAK } else { (random.value(), random.value()) })
                 .collect();
-            chart.series.push(Series::new(
-                format!("s{s}"),
-                styles[(random.next() % 3) as usize],
-                points,
-            ));
+            chart.series.push(Series::new(format!("s{s}"), styles[(random.below(3)) as usize], points));
         }
-        if random.next() % 3 == 0 {
+        if random.below(3) == 0 {
             chart.markers.push(Marker::new("m", random.value(), random.value()));
         }
-        if random.next() % 3 == 0 {
+        if random.below(3) == 0 {
             chart.vlines.push(VLine::new(random.value(), "v"));
         }
-        if random.next() % 3 == 0 {
+        if random.below(3) == 0 {
             chart.x_range = Some((random.value(), random.value()));
         }
-        if random.next() % 3 == 0 {
+        if random.below(3) == 0 {
             chart.y_range = Some((random.value(), random.value()));
         }
         match render_svg(&chart) {
@@ -597,28 +541,5 @@ fn many_series_keep_a_usable_plot() {
     // Colours repeat after the palette is used up; every series is still drawn.
     for i in 0..PALETTE.len() {
         assert!(polylines_of(&svg, i).iter().filter(|&&n| n == 2).count() >= 5);
-    }
-}
-
-#[test]
-fn zz_gallery() {
-    let crowded = (0..12).fold(Chart::new("Crowded", "x", "y"), |chart, i| {
-        chart.with_series(Series::line(
-            format!("series label {i}"),
-            vec![(0.0, f64::from(i)), (1.0, f64::from(i) * 2.0)],
-        ))
-    });
-    let zoom = Chart::new("Zoomed", "time t (s)", "lateral displacement y (m)")
-        .with_series(Series::line_with_points("wave", sampled(41, |x| 1e-3 * x.sin(), -10.0, 10.0)))
-        .with_x_range(-3.0, 3.0)
-        .with_y_range(-0.0005, 0.0005)
-        .with_marker(Marker::new("edge marker far right", 2.9, 0.00049))
-        .with_vline(VLine::new(2.8, "near the right edge"));
-    let big = Chart::new("Eigenvalues", "real part σ (1/s)", "imaginary part ω (rad/s)")
-        .with_series(Series::points("roots", vec![(-1.5e6, 2e6), (-2e5, -3e6), (1e5, 0.0)]))
-        .with_zero_lines(true);
-    let single = Chart::new("Single", "x", "y").with_series(Series::points("p", vec![(1.0, 2.0)]));
-    for (name, chart) in [("crowded", crowded), ("zoom", zoom), ("big", big), ("single", single)] {
-        std::fs::write(format!("/tmp/gallery-{name}.svg"), render_svg(&chart).unwrap()).unwrap();
     }
 }

@@ -1,1 +1,2 @@
+//! Criterion benchmarks (placeholder while the library is built).
 fn main() {}

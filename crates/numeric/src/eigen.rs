@@ -10,7 +10,7 @@ use nalgebra::{DMatrix, DVector, SMatrix, Schur};
 use num_complex::Complex64;
 
 use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
-use crate::francis::{MAX_ORDER, SmallMatrix};
+use crate::francis::{MAX_ORDER, small_eigenvalues};
 
 /// The crate's eigenvalue order: descending `Re λ`, then descending `Im λ`.
 pub fn eigenvalue_order(a: &Complex64, b: &Complex64) -> Ordering {
@@ -42,7 +42,7 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
 pub fn eigenvalues_fixed<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<[Complex64; N]> {
     ensure_finite(a.iter(), "matrix")?;
     let mut values = [Complex64::new(0.0, 0.0); N];
-    let solved = N <= MAX_ORDER && SmallMatrix::from_fn(N, |i, j| a[(i, j)]).eigenvalues_into(&mut values);
+    let solved = small_eigenvalues(N, |i, j| a[(i, j)], &mut values);
     if !solved {
         let dynamic = DMatrix::from_fn(N, N, |i, j| a[(i, j)]);
         values.copy_from_slice(&schur_eigenvalues(&dynamic)?);
@@ -59,7 +59,7 @@ pub(crate) fn eigenvalues_into(a: &DMatrix<f64>, out: &mut Vec<Complex64>) -> Re
     out.clear();
     if n <= MAX_ORDER {
         out.resize(n, Complex64::new(0.0, 0.0));
-        if SmallMatrix::from_fn(n, |i, j| a[(i, j)]).eigenvalues_into(out) {
+        if small_eigenvalues(n, |i, j| a[(i, j)], out) {
             return Ok(());
         }
         out.clear();
@@ -101,10 +101,7 @@ pub struct EigenPair {
 /// For a repeated eigenvalue every copy gets the same vector: this is not a
 /// basis of a multi-dimensional eigenspace.
 pub fn eigenpairs(a: &DMatrix<f64>) -> Result<Vec<EigenPair>> {
-    eigenvalues(a)?
-        .into_iter()
-        .map(|value| Ok(EigenPair { value, vector: eigenvector(a, value)? }))
-        .collect()
+    eigenvalues(a)?.into_iter().map(|value| Ok(EigenPair { value, vector: eigenvector(a, value)? })).collect()
 }
 
 /// Right eigenvector of `A` for a (computed) eigenvalue `λ`, by inverse
@@ -202,9 +199,8 @@ impl ComplexLu {
     fn factor(&mut self, floor: f64) {
         let n = self.n;
         for k in 0..n {
-            let pivot_row = (k..n)
-                .max_by(|&i, &j| self.lu[i * n + k].norm().total_cmp(&self.lu[j * n + k].norm()))
-                .unwrap_or(k);
+            let pivot_row =
+                (k..n).max_by(|&i, &j| self.lu[i * n + k].norm().total_cmp(&self.lu[j * n + k].norm())).unwrap_or(k);
             self.pivots[k] = pivot_row;
             if pivot_row != k {
                 for j in 0..n {

@@ -87,10 +87,9 @@ impl fmt::Display for NumericError {
             Self::DimensionMismatch { what, expected, found } => {
                 write!(f, "dimension mismatch in {what}: expected {expected}, found {found}")
             }
-            Self::RootFinderFailed { lower, upper, iterations } => write!(
-                f,
-                "root finder did not converge after {iterations} iterations (bracket [{lower}, {upper}])"
-            ),
+            Self::RootFinderFailed { lower, upper, iterations } => {
+                write!(f, "root finder did not converge after {iterations} iterations (bracket [{lower}, {upper}])")
+            }
             Self::EigenSolverFailed { dimension } => {
                 write!(f, "eigenvalue iteration did not converge for a {dimension}x{dimension} matrix")
             }
@@ -108,22 +107,11 @@ impl std::error::Error for NumericError {}
 pub type Result<T> = std::result::Result<T, NumericError>;
 
 /// Returns [`NumericError::NonFinite`] naming `what` unless every value is finite.
-pub(crate) fn ensure_finite<'a>(
-    values: impl IntoIterator<Item = &'a f64>,
-    what: &'static str,
-) -> Result<()> {
-    if values.into_iter().all(|v| v.is_finite()) {
-        Ok(())
-    } else {
-        Err(NumericError::NonFinite { what })
-    }
+pub(crate) fn ensure_finite<'a>(values: impl IntoIterator<Item = &'a f64>, what: &'static str) -> Result<()> {
+    if values.into_iter().all(|v| v.is_finite()) { Ok(()) } else { Err(NumericError::NonFinite { what }) }
 }
 
 /// Returns [`NumericError::DimensionMismatch`] unless `found == expected`.
 pub(crate) fn ensure_dimension(what: &'static str, expected: usize, found: usize) -> Result<()> {
-    if expected == found {
-        Ok(())
-    } else {
-        Err(NumericError::DimensionMismatch { what, expected, found })
-    }
+    if expected == found { Ok(()) } else { Err(NumericError::DimensionMismatch { what, expected, found }) }
 }

@@ -20,46 +20,59 @@ use num_complex::Complex64;
 
 /// Largest order handled on the stack.
 pub(crate) const MAX_ORDER: usize = 8;
-const STRIDE: usize = MAX_ORDER;
 /// Iterations allowed per eigenvalue before giving up (EISPACK uses 30).
 const MAX_ITERATIONS_PER_ROOT: usize = 30;
 
-/// Row-major `n × n` matrix with a fixed stride, `n ≤ MAX_ORDER`.
-pub(crate) struct SmallMatrix {
-    a: [f64; MAX_ORDER * MAX_ORDER],
-    n: usize,
+/// Eigenvalues of the `n × n` matrix with entries `entry(i, j)` into
+/// `out[..n]` (unordered; complex pairs are exact conjugates). Returns
+/// `false` for `n > MAX_ORDER`, or if the QR iteration failed to converge
+/// or produced a non-finite value.
+pub(crate) fn small_eigenvalues(n: usize, entry: impl Fn(usize, usize) -> f64, out: &mut [Complex64]) -> bool {
+    // Monomorphise per order so that loop bounds and strides are constants.
+    match n {
+        0 => true,
+        1 => SmallMatrix::<1>::from_fn(entry).eigenvalues_into(out),
+        2 => SmallMatrix::<2>::from_fn(entry).eigenvalues_into(out),
+        3 => SmallMatrix::<3>::from_fn(entry).eigenvalues_into(out),
+        4 => SmallMatrix::<4>::from_fn(entry).eigenvalues_into(out),
+        5 => SmallMatrix::<5>::from_fn(entry).eigenvalues_into(out),
+        6 => SmallMatrix::<6>::from_fn(entry).eigenvalues_into(out),
+        7 => SmallMatrix::<7>::from_fn(entry).eigenvalues_into(out),
+        8 => SmallMatrix::<8>::from_fn(entry).eigenvalues_into(out),
+        _ => false,
+    }
 }
 
-impl SmallMatrix {
-    /// Copies `n × n` entries given by `entry(i, j)`. Requires `n ≤ MAX_ORDER`.
-    pub(crate) fn from_fn(n: usize, entry: impl Fn(usize, usize) -> f64) -> Self {
-        debug_assert!(n <= MAX_ORDER);
-        let mut a = [0.0; MAX_ORDER * MAX_ORDER];
-        for i in 0..n {
-            for j in 0..n {
-                a[i * STRIDE + j] = entry(i, j);
+/// A dense `N × N` matrix on the stack.
+struct SmallMatrix<const N: usize> {
+    a: [[f64; N]; N],
+}
+
+impl<const N: usize> SmallMatrix<N> {
+    fn from_fn(entry: impl Fn(usize, usize) -> f64) -> Self {
+        let mut a = [[0.0; N]; N];
+        for (i, row) in a.iter_mut().enumerate() {
+            for (j, value) in row.iter_mut().enumerate() {
+                *value = entry(i, j);
             }
         }
-        Self { a, n }
+        Self { a }
     }
 
     #[inline(always)]
     fn at(&self, i: usize, j: usize) -> f64 {
-        self.a[i * STRIDE + j]
+        self.a[i][j]
     }
 
     #[inline(always)]
     fn at_mut(&mut self, i: usize, j: usize) -> &mut f64 {
-        &mut self.a[i * STRIDE + j]
+        &mut self.a[i][j]
     }
 
-    /// All eigenvalues written to `out[..n]` (unordered; complex pairs are
-    /// exact conjugates). Destroys the matrix. Returns `false` if the QR
-    /// iteration failed to converge or produced a non-finite value.
-    pub(crate) fn eigenvalues_into(mut self, out: &mut [Complex64]) -> bool {
+    fn eigenvalues_into(mut self, out: &mut [Complex64]) -> bool {
         self.balance();
         self.reduce_to_hessenberg();
-        self.hessenberg_qr(out) && out[..self.n].iter().all(|z| z.re.is_finite() && z.im.is_finite())
+        self.hessenberg_qr(out) && out[..N].iter().all(|z| z.re.is_finite() && z.im.is_finite())
     }
 
     /// Diagonal similarity by powers of two (EISPACK `balanc` without the
@@ -67,7 +80,7 @@ impl SmallMatrix {
     fn balance(&mut self) {
         const RADIX: f64 = 2.0;
         const RADIX_SQ: f64 = RADIX * RADIX;
-        let n = self.n;
+        let n = N;
         // The loop terminates in practice after a few sweeps; the cap only
         // guards against pathological oscillation.
         for _sweep in 0..64 {
@@ -114,9 +127,9 @@ impl SmallMatrix {
     /// Upper Hessenberg form by elimination with partial pivoting
     /// (EISPACK `elmhes`); entries below the subdiagonal are zeroed.
     fn reduce_to_hessenberg(&mut self) {
-        let n = self.n;
+        let n = N;
         for m in 1..n.saturating_sub(1) {
-            let mut pivot = 0.0;
+            let mut pivot: f64 = 0.0;
             let mut pivot_row = m;
             for j in m..n {
                 if self.at(j, m - 1).abs() > pivot.abs() {
@@ -125,18 +138,17 @@ impl SmallMatrix {
                 }
             }
             if pivot_row != m {
-                for j in m - 1..n {
-                    self.a.swap(pivot_row * STRIDE + j, m * STRIDE + j);
-                }
-                for j in 0..n {
-                    self.a.swap(j * STRIDE + pivot_row, j * STRIDE + m);
+                self.a.swap(pivot_row, m);
+                for row in self.a.iter_mut() {
+                    row.swap(pivot_row, m);
                 }
             }
             if pivot != 0.0 {
+                let inverse_pivot = 1.0 / pivot;
                 for i in m + 1..n {
                     let mut y = self.at(i, m - 1);
                     if y != 0.0 {
-                        y /= pivot;
+                        y *= inverse_pivot;
                         *self.at_mut(i, m - 1) = 0.0;
                         for j in m..n {
                             let amj = self.at(m, j);
@@ -154,7 +166,7 @@ impl SmallMatrix {
 
     /// Francis double-shift QR on an upper Hessenberg matrix (EISPACK `hqr`).
     fn hessenberg_qr(&mut self, out: &mut [Complex64]) -> bool {
-        let n = self.n;
+        let n = N;
         if n == 0 {
             return true;
         }
@@ -181,7 +193,8 @@ impl SmallMatrix {
                     if s == 0.0 {
                         s = norm;
                     }
-                    if self.at(l, l - 1).abs() <= eps * s {
+                    let sub = self.at(l, l - 1).abs();
+                    if sub <= eps * s && self.negligible_by_ahues_tisseur(l, sub) {
                         *self.at_mut(l, l - 1) = 0.0;
                         break;
                     }
@@ -204,11 +217,7 @@ impl SmallMatrix {
                     if q >= 0.0 {
                         let z = p + sign(z, p);
                         out[nn - 1] = Complex64::new(x + z, 0.0);
-                        out[nn] = if z != 0.0 {
-                            Complex64::new(x - w / z, 0.0)
-                        } else {
-                            Complex64::new(x + z, 0.0)
-                        };
+                        out[nn] = if z != 0.0 { Complex64::new(x - w / z, 0.0) } else { Complex64::new(x + z, 0.0) };
                     } else {
                         out[nn - 1] = Complex64::new(x + p, z);
                         out[nn] = Complex64::new(x + p, -z);
@@ -222,19 +231,48 @@ impl SmallMatrix {
                 if iterations == 10 || iterations == 20 {
                     // Exceptional shift to break cycles.
                     shift_total += x;
-                    for i in 0..=nn {
+                    for i in 0..nn + 1 {
                         *self.at_mut(i, i) -= x;
                     }
                     let s = self.at(nn, nn - 1).abs() + self.at(nn - 1, nn - 2).abs();
                     x = 0.75 * s;
                     y = x;
                     w = -0.4375 * s * s;
+                } else {
+                    // LAPACK dlahqr: if the trailing 2 × 2 block has real
+                    // eigenvalues, use the one nearer h(nn, nn) twice.
+                    let half_gap = 0.5 * (y - x);
+                    let discriminant = half_gap * half_gap + w;
+                    if discriminant >= 0.0 {
+                        let root = discriminant.sqrt();
+                        let (r1, r2) = (x + half_gap + root, x + half_gap - root);
+                        let nearer = if (r1 - x).abs() <= (r2 - x).abs() { r1 } else { r2 };
+                        x = nearer;
+                        y = nearer;
+                        w = 0.0;
+                    }
                 }
                 iterations += 1;
                 self.double_shift_sweep(l, nn, x, y, w);
             }
         }
         true
+    }
+
+    /// LAPACK's conservative second deflation test (`dlahqr`, after Ahues &
+    /// Kressner): a subdiagonal that is small relative to its diagonal
+    /// neighbours is only set to zero when also
+    /// `|h(l,l−1) h(l−1,l)|` is negligible relative to
+    /// `|h(l,l) (h(l−1,l−1) − h(l,l))|`, which protects the accuracy of small
+    /// eigenvalues of graded matrices.
+    fn negligible_by_ahues_tisseur(&self, l: usize, sub: f64) -> bool {
+        let sup = self.at(l - 1, l).abs();
+        let (ab, ba) = (sub.max(sup), sub.min(sup));
+        let d = self.at(l, l).abs();
+        let diff = (self.at(l - 1, l - 1) - self.at(l, l)).abs();
+        let (aa, bb) = (d.max(diff), d.min(diff));
+        let s = aa + ab;
+        s != 0.0 && ba * (ab / s) <= (f64::MIN_POSITIVE * 1e16).max(f64::EPSILON * (bb * (aa / s)))
     }
 
     /// One implicit double-shift QR sweep on rows/columns `l..=nn`, with
@@ -252,13 +290,23 @@ impl SmallMatrix {
             let z = self.at(m, m);
             let rr = x - z;
             let ss = y - z;
-            p = (rr * ss - w) / self.at(m + 1, m) + self.at(m, m + 1);
-            q = self.at(m + 1, m + 1) - z - rr - ss;
-            r = self.at(m + 2, m + 1);
-            let s = p.abs() + q.abs() + r.abs();
-            p /= s;
-            q /= s;
-            r /= s;
+            // (p, q, r) is the first column of (H − σ₁)(H − σ₂), needed only
+            // up to scale. EISPACK divides it by h(m+1,m); multiplying the
+            // other terms instead avoids a division on the critical path.
+            // Fall back to the scaled form if the squares could overflow.
+            let sub = self.at(m + 1, m);
+            p = rr * ss - w + self.at(m, m + 1) * sub;
+            q = (self.at(m + 1, m + 1) - z - rr - ss) * sub;
+            r = self.at(m + 2, m + 1) * sub;
+            if !safe_to_square(p, q, r) {
+                p = (rr * ss - w) / sub + self.at(m, m + 1);
+                q = self.at(m + 1, m + 1) - z - rr - ss;
+                r = self.at(m + 2, m + 1);
+                let inverse = 1.0 / (p.abs() + q.abs() + r.abs());
+                p *= inverse;
+                q *= inverse;
+                r *= inverse;
+            }
             if m == l {
                 break;
             }
@@ -269,7 +317,7 @@ impl SmallMatrix {
             }
             m -= 1;
         }
-        for i in m + 2..=nn {
+        for i in m + 2..nn + 1 {
             *self.at_mut(i, i - 2) = 0.0;
             if i != m + 2 {
                 *self.at_mut(i, i - 3) = 0.0;
@@ -282,31 +330,37 @@ impl SmallMatrix {
                 p = self.at(k, k - 1);
                 q = self.at(k + 1, k - 1);
                 r = if k + 1 != nn { self.at(k + 2, k - 1) } else { 0.0 };
-                scale = p.abs() + q.abs() + r.abs();
-                if scale != 0.0 {
-                    p /= scale;
-                    q /= scale;
-                    r /= scale;
+                if !safe_to_square(p, q, r) {
+                    scale = p.abs() + q.abs() + r.abs();
+                    if scale != 0.0 {
+                        let inverse = 1.0 / scale;
+                        p *= inverse;
+                        q *= inverse;
+                        r *= inverse;
+                    }
                 }
             }
             let s = sign((p * p + q * q + r * r).sqrt(), p);
             if s == 0.0 {
                 continue;
             }
-            if k == m {
-                if l != m {
-                    *self.at_mut(k, k - 1) = -self.at(k, k - 1);
-                }
-            } else {
+            if k != m {
                 *self.at_mut(k, k - 1) = -s * scale;
             }
             p += s;
-            let hx = p / s;
-            let hy = q / s;
-            let hz = r / s;
-            q /= p;
-            r /= p;
-            for j in k..=nn {
+            let inverse_s = 1.0 / s;
+            let hx = p * inverse_s;
+            if k == m && l != m {
+                // The reflector scales h(m, m−1) by 1 − hx = −p/s (LAPACK
+                // dlahqr; EISPACK approximates the factor by −1).
+                *self.at_mut(k, k - 1) *= 1.0 - hx;
+            }
+            let hy = q * inverse_s;
+            let hz = r * inverse_s;
+            let inverse_p = 1.0 / p;
+            q *= inverse_p;
+            r *= inverse_p;
+            for j in k..nn + 1 {
                 let mut t = self.at(k, j) + q * self.at(k + 1, j);
                 if k + 1 != nn {
                     t += r * self.at(k + 2, j);
@@ -316,7 +370,7 @@ impl SmallMatrix {
                 *self.at_mut(k, j) -= t * hx;
             }
             let i_max = nn.min(k + 3);
-            for i in l..=i_max {
+            for i in l..i_max + 1 {
                 let mut t = hx * self.at(i, k) + hy * self.at(i, k + 1);
                 if k + 1 != nn {
                     t += hz * self.at(i, k + 2);
@@ -329,8 +383,64 @@ impl SmallMatrix {
     }
 }
 
+/// Whether `p² + q² + r²` can be formed without overflow or harmful
+/// underflow.
+#[inline(always)]
+fn safe_to_square(p: f64, q: f64, r: f64) -> bool {
+    const LOW: f64 = 1e-140;
+    const HIGH: f64 = 1e140;
+    let largest = p.abs().max(q.abs()).max(r.abs());
+    largest > LOW && largest < HIGH
+}
+
 /// `|a|` with the sign of `b` (Fortran `SIGN`; `b = -0.0` counts as positive).
 #[inline(always)]
 fn sign(a: f64, b: f64) -> f64 {
     if b >= 0.0 { a.abs() } else { -a.abs() }
+}
+#[cfg(test)]
+mod timing_scratch {
+    use super::*;
+    fn best(mut f: impl FnMut()) -> std::time::Duration {
+        let mut best = std::time::Duration::MAX;
+        for _ in 0..200 {
+            let t = std::time::Instant::now();
+            for _ in 0..2000 {
+                f();
+            }
+            best = best.min(t.elapsed() / 2000);
+        }
+        best
+    }
+    #[test]
+    fn timing() {
+        let m = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -0.7256, 16.7, -16.7, 0.0, -14.9, -0.18375, 0.0, -26.09375];
+        let mut out = [Complex64::new(0.0, 0.0); 8];
+        println!(
+            "full {:?}",
+            best(|| {
+                std::hint::black_box(small_eigenvalues(4, |i, j| std::hint::black_box(m[i * 4 + j]), &mut out));
+            })
+        );
+        println!(
+            "bal+hess {:?}",
+            best(|| {
+                let mut a = SmallMatrix::<4>::from_fn(|i, j| std::hint::black_box(m[i * 4 + j]));
+                a.balance();
+                a.reduce_to_hessenberg();
+                std::hint::black_box(&a.a);
+            })
+        );
+        let mut h = SmallMatrix::<4>::from_fn(|i, j| m[i * 4 + j]);
+        h.balance();
+        h.reduce_to_hessenberg();
+        println!(
+            "qr {:?}",
+            best(|| {
+                let mut a = SmallMatrix::<4> { a: std::hint::black_box(h.a) };
+                std::hint::black_box(a.hessenberg_qr(&mut out));
+            })
+        );
+        println!("{:?}", &out[..4]);
+    }
 }

@@ -236,13 +236,8 @@ where
         let k2 = evaluate(&f, t + C2 * h, &(&x + &k1 * (h * A21)), n, &mut evaluations)?;
         let k3 = evaluate(&f, t + C3 * h, &(&x + (&k1 * A31 + &k2 * A32) * h), n, &mut evaluations)?;
         let k4 = evaluate(&f, t + C4 * h, &(&x + (&k1 * A41 + &k2 * A42 + &k3 * A43) * h), n, &mut evaluations)?;
-        let k5 = evaluate(
-            &f,
-            t + C5 * h,
-            &(&x + (&k1 * A51 + &k2 * A52 + &k3 * A53 + &k4 * A54) * h),
-            n,
-            &mut evaluations,
-        )?;
+        let k5 =
+            evaluate(&f, t + C5 * h, &(&x + (&k1 * A51 + &k2 * A52 + &k3 * A53 + &k4 * A54) * h), n, &mut evaluations)?;
         let k6 = evaluate(
             &f,
             t + h,

@@ -1,1 +1,60 @@
-//! Numerics for linear systems (placeholder, filled by issue 3).
+//! Floating-point numerics for linear time-invariant systems: the
+//! workbench's independent numeric witness.
+//!
+//! This crate knows linear systems, not railways. It owns:
+//!
+//! * **State matrices** — `M q'' + C q' + K q = 0` ([`SecondOrderSystem`])
+//!   and general matrix polynomials `P(s) = Σ A_k s^k` ([`PolynomialMatrix`],
+//!   [`companion_matrix`]) turned into first-order form `x' = A x`;
+//! * **Eigen-analysis** — sorted eigenvalues ([`eigenvalues`], with a
+//!   stack-allocated Francis QR for `n ≤ 8`), right eigenvectors by inverse
+//!   iteration ([`eigenvector`]) and mode shapes as amplitude ratios and
+//!   phase angles ([`mode_shape`]);
+//! * **Critical-parameter search** — every zero crossing of
+//!   `max Re λ(A(p))` on an interval, with direction, frequency and mode
+//!   shape ([`scan_stability`]);
+//! * **Root loci** — eigenvalue branches tracked continuously over a
+//!   parameter sweep ([`root_locus`], [`damping_factor`]);
+//! * **Time integration** — fixed-step RK4 ([`rk4`]) and adaptive
+//!   Dormand–Prince 5(4) ([`dopri5`]).
+//!
+//! Conventions: eigenvalues are ordered by descending real part, then
+//! descending imaginary part ([`eigenvalue_order`]); `max Re λ ≥ 0` counts as
+//! unstable; eigenvectors are scaled so their largest-modulus component is
+//! exactly 1. Every fallible function returns [`NumericError`] rather than
+//! panicking or passing NaN on.
+//!
+//! Branch tracking (used by [`root_locus`] and [`scan_stability`]) assigns
+//! the eigenvalues at each new parameter to branches by a minimum-cost
+//! matching (Hungarian algorithm, [`optimal_assignment`]); the cost of
+//! continuing branch `b` with `μ` is `min(|μ − secant prediction_b|²,
+//! |μ − last_b|²)`, so branches stay continuous where real parts cross,
+//! through near-collisions, and across strongly curved stretches.
+
+mod critical;
+mod eigen;
+mod error;
+mod francis;
+mod integrate;
+mod interpolation;
+mod locus;
+mod state;
+mod tracking;
+
+pub use critical::{
+    Crossing, CrossingDirection, ScanOptions, ScanResolution, StabilityScan, StabilityVerdict, scan_stability,
+};
+pub use eigen::{
+    EigenPair, ModeShape, eigenpairs, eigenvalue_order, eigenvalues, eigenvalues_fixed, eigenvector, mode_shape,
+    spectral_abscissa,
+};
+pub use error::{NumericError, Result};
+pub use integrate::{Dopri5Options, Trajectory, dopri5, linear, rk4};
+pub use locus::{RootLocus, damping_factor, root_locus};
+pub use state::{PolynomialMatrix, SecondOrderSystem, companion_matrix};
+pub use tracking::optimal_assignment;
+
+/// Re-exported so callers need not depend on the exact versions.
+pub use nalgebra::{DMatrix, DVector};
+/// Re-exported so callers need not depend on the exact versions.
+pub use num_complex::Complex64;

@@ -82,7 +82,7 @@ where
         eigenvalues_into(&a, &mut values)?;
         let previous = (k >= 2).then(|| (params[k - 2], before.as_slice()));
         predict(previous, params[k - 1], &last, p, &mut predicted);
-        matcher.reorder(&predicted, &mut values);
+        matcher.reorder(&last, &predicted, &mut values);
         for (branch, &z) in branches.iter_mut().zip(&values) {
             branch.push((p, z));
         }

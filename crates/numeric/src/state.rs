@@ -181,8 +181,8 @@ fn companion_unchecked(coefficients: &[&DMatrix<f64>]) -> Result<DMatrix<f64>> {
         }
     }
     for (k, a_k) in coefficients[..d].iter().enumerate() {
-        let block = -(&lead_inverse * *a_k);
-        c.view_mut(((d - 1) * n, k * n), (n, n)).copy_from(&block);
+        // Block (d−1, k) ← −A_d⁻¹ A_k, written in place.
+        c.view_mut(((d - 1) * n, k * n), (n, n)).gemm(-1.0, &lead_inverse, *a_k, 0.0);
     }
     Ok(c)
 }

@@ -1,19 +1,26 @@
 //! Continuation of eigenvalue branches between parameter steps.
 //!
 //! Eigenvalues come out of a solver as an unordered set. To follow a branch
-//! `λ_b(p)` we predict where each branch should be at the new parameter by
-//! linear extrapolation from the last two accepted points (a secant
-//! predictor), then assign the new eigenvalues to the predictions by a
-//! minimum-cost perfect matching with cost `|predicted_b − μ_j|²`.
-//! Sorting (by real part, say) would swap branches wherever two real parts
-//! cross; matching against a prediction rather than against the previous
-//! point keeps branches apart even when two eigenvalues pass closer to each
-//! other than the step size moves them.
+//! `λ_b(p)` we predict where it should be at the new parameter by linear
+//! extrapolation from the last two accepted points (a secant predictor) and
+//! assign the new eigenvalues `μ_j` to branches by a minimum-cost perfect
+//! matching with cost
+//!
+//! ```text
+//! cost(b, j) = min(|μ_j − predicted_b|², |μ_j − last_b|²),
+//! ```
+//!
+//! the squared distance to the nearer of "kept its last velocity" and "did
+//! not move". The secant term keeps branches apart when two eigenvalues
+//! pass closer to each other than one step moves them (where sorting, or
+//! matching to the last point alone, would swap them); the last-point term
+//! stops a poor extrapolation over a strongly curved stretch from dragging a
+//! branch onto another one.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
+use crate::error::{Result, ensure_dimension, ensure_finite};
 
 /// Minimum-cost assignment for a square cost matrix: returns `assignment`
 /// with `assignment[row] = column`, minimising `Σ_row cost[(row, column)]`.
@@ -144,7 +151,15 @@ pub(crate) fn predict(
     }
 }
 
-/// Matches fresh eigenvalues to predicted branch positions.
+/// The matching cost of continuing a branch last seen at `last`, predicted
+/// at `predicted`, with the candidate eigenvalue `candidate` (see the module
+/// docs).
+#[inline]
+pub(crate) fn continuation_cost(last: Complex64, predicted: Complex64, candidate: Complex64) -> f64 {
+    (candidate - predicted).norm_sqr().min((candidate - last).norm_sqr())
+}
+
+/// Matches fresh eigenvalues to branches.
 #[derive(Debug, Default)]
 pub(crate) struct BranchMatcher {
     hungarian: Hungarian,
@@ -155,30 +170,43 @@ pub(crate) struct BranchMatcher {
 
 impl BranchMatcher {
     /// Permutes `values` in place so that `values[b]` continues branch `b`
-    /// (whose predicted position is `predicted[b]`). Returns whether the
-    /// permutation was the identity.
-    pub(crate) fn reorder(&mut self, predicted: &[Complex64], values: &mut [Complex64]) -> bool {
+    /// (last seen at `last[b]`, predicted at `predicted[b]`).
+    pub(crate) fn reorder(&mut self, last: &[Complex64], predicted: &[Complex64], values: &mut [Complex64]) {
         let n = values.len();
         debug_assert_eq!(predicted.len(), n);
+        debug_assert_eq!(last.len(), n);
         // Cap costs so that the sum over n entries cannot overflow.
         let cap = f64::MAX / (4.0 * n.max(1) as f64);
         self.cost.clear();
-        for p in predicted {
-            self.cost.extend(values.iter().map(|v| (v - p).norm_sqr().min(cap)));
+        for (&l, &p) in last.iter().zip(predicted) {
+            self.cost.extend(values.iter().map(|&v| continuation_cost(l, p, v).min(cap)));
         }
         self.assignment.clear();
-        self.assignment.resize(n, 0);
-        self.hungarian.solve(n, &self.cost, &mut self.assignment);
-        let identity = self.assignment.iter().enumerate().all(|(b, &j)| b == j);
-        if !identity {
+        // If every branch's cheapest candidate is a different eigenvalue, that
+        // choice attains the lower bound Σ_b min_j cost(b, j) and is optimal;
+        // this is the common case for small steps and skips the O(n³) solve.
+        self.assignment.extend(
+            self.cost.chunks_exact(n).map(|row| (0..n).min_by(|&x, &y| row[x].total_cmp(&row[y])).unwrap_or(0)),
+        );
+        let mut taken = 0u64;
+        let distinct = n <= 64
+            && self.assignment.iter().all(|&j| {
+                let fresh = taken & (1 << j) == 0;
+                taken |= 1 << j;
+                fresh
+            });
+        if !distinct {
+            self.assignment.resize(n, 0);
+            self.hungarian.solve(n, &self.cost, &mut self.assignment);
+        }
+        if self.assignment.iter().enumerate().any(|(b, &j)| b != j) {
             self.reordered.clear();
             self.reordered.extend(self.assignment.iter().map(|&j| values[j]));
             values.copy_from_slice(&self.reordered);
         }
-        identity
     }
 
-    /// The permutation found by the last [`Self::reorder`]:
+    /// The permutation applied by the last [`Self::reorder`]:
     /// `new[b] = old[permutation[b]]`.
     pub(crate) fn last_permutation(&self) -> &[usize] {
         &self.assignment
@@ -188,6 +216,7 @@ impl BranchMatcher {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::NumericError;
 
     /// Exhaustive minimum over all permutations, for comparison.
     fn brute_force(n: usize, cost: &[f64]) -> f64 {

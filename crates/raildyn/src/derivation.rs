@@ -42,11 +42,7 @@ impl Derivation {
 
     /// A named result of any step.
     pub fn result(&self, name: &str) -> Option<&RatFunc> {
-        self.steps
-            .iter()
-            .flat_map(|s| &s.results)
-            .find(|(n, _)| n == name)
-            .map(|(_, r)| r)
+        self.steps.iter().flat_map(|s| &s.results).find(|(n, _)| n == name).map(|(_, r)| r)
     }
 }
 
@@ -91,30 +87,22 @@ pub fn first_order(e: &RatFunc, coordinates: &[Var]) -> Result<RatFunc, ModelErr
 /// The part of `e` of exactly `degree` in the listed variables together.
 pub fn order_part(e: &RatFunc, vars: &[Var], degree: u32) -> Result<RatFunc, ModelError> {
     if vars.iter().any(|v| e.denom_contains(*v)) {
-        return Err(ModelError::Form(format!(
-            "coordinates occur in a denominator: {e}"
-        )));
+        return Err(ModelError::Form(format!("coordinates occur in a denominator: {e}")));
     }
     let kept = Poly::from_terms(
-        e.numer()
-            .terms()
-            .iter()
-            .filter(|(m, _)| vars.iter().map(|v| m.exponent(*v)).sum::<u32>() == degree)
-            .cloned(),
+        e.numer().terms().iter().filter(|(m, _)| vars.iter().map(|v| m.exponent(*v)).sum::<u32>() == degree).cloned(),
     );
     Ok(RatFunc::over_denominator_of(kept, e))
 }
 
 /// Drops every term that contains a product of `small` with any of `coordinates`.
-pub fn drop_products(
-    e: &RatFunc,
-    small: Var,
-    coordinates: &[Var],
-) -> Result<(RatFunc, RatFunc), ModelError> {
-    let (kept, dropped): (Vec<_>, Vec<_>) =
-        e.numer().terms().iter().cloned().partition(|(m, _)| {
-            !(m.exponent(small) > 0 && coordinates.iter().any(|c| m.exponent(*c) > 0))
-        });
+pub fn drop_products(e: &RatFunc, small: Var, coordinates: &[Var]) -> Result<(RatFunc, RatFunc), ModelError> {
+    let (kept, dropped): (Vec<_>, Vec<_>) = e
+        .numer()
+        .terms()
+        .iter()
+        .cloned()
+        .partition(|(m, _)| !(m.exponent(small) > 0 && coordinates.iter().any(|c| m.exponent(*c) > 0)));
     let wrap = |terms: Vec<algebra::Term>| RatFunc::over_denominator_of(Poly::from_terms(terms), e);
     Ok((wrap(kept), wrap(dropped)))
 }
@@ -122,9 +110,7 @@ pub fn drop_products(
 /// Coefficient of `var^k` in a rational function whose denominator is free of `var`.
 pub fn coefficient(e: &RatFunc, var: Var, k: u32) -> Result<RatFunc, ModelError> {
     if e.denom_contains(var) {
-        return Err(ModelError::Form(format!(
-            "`{var}` occurs in the denominator of {e}"
-        )));
+        return Err(ModelError::Form(format!("`{var}` occurs in the denominator of {e}")));
     }
     Ok(RatFunc::over_denominator_of(e.numer().coefficient(var, k), e))
 }

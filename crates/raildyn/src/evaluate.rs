@@ -57,7 +57,8 @@ pub fn evaluate(e: &RatFunc, bindings: &Bindings) -> Result<f64, ModelError> {
     let inverse = RatFunc::from_poly(Poly::int(1))
         .checked_div(&RatFunc::from_poly(Poly::var(kappa)))
         .map_err(|err| ModelError::Algebra("coned limit".into(), err))?;
-    let in_curvature = e.substitute(Var::new("R"), &inverse).map_err(|err| ModelError::Algebra("coned limit".into(), err))?;
+    let in_curvature =
+        e.substitute(Var::new("R"), &inverse).map_err(|err| ModelError::Algebra("coned limit".into(), err))?;
     let at_zero = |v: Var| if v == kappa { Some(0.0) } else { lookup(v) };
     in_curvature.eval_f64(&at_zero).map_err(|err| ModelError::Algebra("coned limit (R = ∞)".into(), err))
 }

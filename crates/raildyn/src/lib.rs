@@ -7,7 +7,9 @@
 //! [`derivation::Derivation`] so that reports can print it and claims can cite it.
 
 pub mod derivation;
+pub mod evaluate;
 pub mod model;
+pub mod stability;
 pub mod units;
 pub mod vehicle;
 

@@ -14,9 +14,7 @@
 //! in `s = (l/V₀)·d/dt` and `w = 1/v = V₀/V`, and the non-dimensional groups
 //! read off its coefficients.
 
-use crate::derivation::{
-    Derivation, ModelError, Step, coefficient, drop_products, first_order, in_step, int, sym,
-};
+use crate::derivation::{Derivation, ModelError, Step, coefficient, drop_products, first_order, in_step, int, sym};
 use algebra::{Matrix, Poly, RatFunc, Rational, Var};
 
 /// Names of the symbols the models use (plain-text parser syntax).
@@ -69,20 +67,11 @@ pub struct Coordinates {
 
 impl Coordinates {
     fn lateral_and_yaw() -> Coordinates {
-        Coordinates {
-            q: [var("q1"), var("q2")],
-            qd: [var("q1d"), var("q2d")],
-            qdd: [var("q1dd"), var("q2dd")],
-        }
+        Coordinates { q: [var("q1"), var("q2")], qd: [var("q1d"), var("q2d")], qdd: [var("q1dd"), var("q2dd")] }
     }
 
     fn all(&self) -> Vec<Var> {
-        self.q
-            .iter()
-            .chain(&self.qd)
-            .chain(&self.qdd)
-            .copied()
-            .collect()
+        self.q.iter().chain(&self.qd).chain(&self.qdd).copied().collect()
     }
 
     /// `d/dt e` for `e` depending on `q` and `q̇` (chain rule).
@@ -115,14 +104,8 @@ pub fn contact_geometry(derivation: &mut Derivation) -> Result<Contact, ModelErr
     // Internal contact of two circular arcs: the lateral offset of the tread centre
     // from the rail-head centre is (R − R′) sin δ ≈ (R − R′) δ; displacing the wheelset
     // by q₁ adds q₁ to it on wheel A and subtracts it on wheel B.
-    let delta_a = in_step(
-        "WS-CONTACT-ANGLE",
-        (&(&gap * &delta0) + &q1).checked_div(&gap),
-    )?;
-    let delta_b = in_step(
-        "WS-CONTACT-ANGLE",
-        (&(&gap * &delta0) - &q1).checked_div(&gap),
-    )?;
+    let delta_a = in_step("WS-CONTACT-ANGLE", (&(&gap * &delta0) + &q1).checked_div(&gap))?;
+    let delta_b = in_step("WS-CONTACT-ANGLE", (&(&gap * &delta0) - &q1).checked_div(&gap))?;
     let eps = in_step("WS-CONTACT-ANGLE", l.checked_div(&gap))?;
     derivation.push(Step {
         id: "WS-CONTACT-ANGLE",
@@ -148,20 +131,13 @@ pub fn contact_geometry(derivation: &mut Derivation) -> Result<Contact, ModelErr
         title: "Rolling radii and effective conicity (eqs. 4, 5)",
         input: "r − r₀ = R (cos δ₀ − cos δ), cos x ≈ 1 − x²/2".into(),
         operation: "substitute δ from WS-CONTACT-ANGLE and keep the first order in q₁".into(),
-        results: vec![
-            ("r_A - r0".into(), r_a),
-            ("r_B - r0".into(), r_b),
-            ("lambda".into(), conicity.clone()),
-        ],
+        results: vec![("r_A - r0".into(), r_a), ("r_B - r0".into(), r_b), ("lambda".into(), conicity.clone())],
     });
 
     // Normal reactions from vertical and roll equilibrium: N + N′ = W, (N′ − N) l = r₀ Q₁,
     // Q₁ being the lateral force the rails exert (acting r₀ below the axle).
     let (w, r0, q1_force) = (sym("W"), sym("r0"), sym("Q1"));
-    let system = in_step(
-        "WS-NORMAL-REACTIONS",
-        Matrix::from_rows(vec![vec![int(1), int(1)], vec![-&l, l.clone()]]),
-    )?;
+    let system = in_step("WS-NORMAL-REACTIONS", Matrix::from_rows(vec![vec![int(1), int(1)], vec![-&l, l.clone()]]))?;
     let rhs = [w.clone(), &r0 * &q1_force];
     let (n_a, n_b) = solve_2x2(&system, &rhs, "WS-NORMAL-REACTIONS")?;
     derivation.push(Step {
@@ -190,18 +166,10 @@ pub fn contact_geometry(derivation: &mut Derivation) -> Result<Contact, ModelErr
             ("gravitational stiffness".into(), gravitational_stiffness.clone()),
         ],
     });
-    Ok(Contact {
-        conicity,
-        eps,
-        gravitational_stiffness,
-    })
+    Ok(Contact { conicity, eps, gravitational_stiffness })
 }
 
-fn solve_2x2(
-    a: &Matrix<RatFunc>,
-    rhs: &[RatFunc; 2],
-    step: &str,
-) -> Result<(RatFunc, RatFunc), ModelError> {
+fn solve_2x2(a: &Matrix<RatFunc>, rhs: &[RatFunc; 2], step: &str) -> Result<(RatFunc, RatFunc), ModelError> {
     let det = in_step(step, a.det())?;
     let mut a0 = a.clone();
     a0.set(0, 0, rhs[0].clone());
@@ -228,10 +196,7 @@ fn rail_forces(
     derivation: &mut Derivation,
     prefix: &'static str,
 ) -> Result<[RatFunc; 2], ModelError> {
-    let (q1, q2) = (
-        RatFunc::from_poly(Poly::var(coordinates.q[0])),
-        RatFunc::from_poly(Poly::var(coordinates.q[1])),
-    );
+    let (q1, q2) = (RatFunc::from_poly(Poly::var(coordinates.q[0])), RatFunc::from_poly(Poly::var(coordinates.q[1])));
     let (l, r0, v) = (sym("l"), sym("r0"), sym("V"));
     let (f, f_p) = (sym("f"), sym("f_p"));
     let lambda = &contact.conicity;
@@ -253,24 +218,14 @@ fn rail_forces(
             let rolling_speed = in_step(prefix, (&v * &radius).checked_div(&r0))?;
             let rolling_x = rolling_speed.clone();
             let rolling_y = &rolling_speed * &q2;
-            let gamma = first_order(
-                &in_step(prefix, (&x_rate - &rolling_x).checked_div(&v))?,
-                &coords,
-            )?;
-            let gamma_p = first_order(
-                &in_step(prefix, (&y_rate - &rolling_y).checked_div(&v))?,
-                &coords,
-            )?;
+            let gamma = first_order(&in_step(prefix, (&x_rate - &rolling_x).checked_div(&v))?, &coords)?;
+            let gamma_p = first_order(&in_step(prefix, (&y_rate - &rolling_y).checked_div(&v))?, &coords)?;
             let (fx, fy) = (-&(&f * &gamma), -&(&f_p * &gamma_p));
             for (i, qi) in coordinates.q.iter().enumerate() {
                 let virtual_work = &(&fx * &x.derivative(*qi)) + &(&fy * &y.derivative(*qi));
                 generalised[i] = &generalised[i] + &virtual_work;
             }
-            let label = if wheelsets.len() == 1 {
-                side.to_owned()
-            } else {
-                format!("{}{}", side, k + 1)
-            };
+            let label = if wheelsets.len() == 1 { side.to_owned() } else { format!("{}{}", side, k + 1) };
             creep_results.push((format!("gamma_{label}"), gamma));
             creep_results.push((format!("gamma_p_{label}"), gamma_p));
         }
@@ -280,11 +235,7 @@ fn rail_forces(
             generalised[i] = &generalised[i] + &(&gravity * &lateral.derivative(*qi));
         }
     }
-    let id = if prefix == "WS" {
-        "WS-CREEPAGES"
-    } else {
-        "BG-CREEPAGES"
-    };
+    let id = if prefix == "WS" { "WS-CREEPAGES" } else { "BG-CREEPAGES" };
     derivation.push(Step {
         id,
         title: "Creepages (eqs. 6, 7)",
@@ -294,22 +245,13 @@ fn rail_forces(
             .into(),
         results: creep_results,
     });
-    let id = if prefix == "WS" {
-        "WS-RAIL-FORCES"
-    } else {
-        "BG-RAIL-FORCES"
-    };
+    let id = if prefix == "WS" { "WS-RAIL-FORCES" } else { "BG-RAIL-FORCES" };
     derivation.push(Step {
         id,
         title: "Generalised forces from the rails (eq. 8)",
-        input:
-            "creep forces −f γ, −f′ γ′ at each contact; normal-reaction resultant of each wheelset"
-                .into(),
+        input: "creep forces −f γ, −f′ γ′ at each contact; normal-reaction resultant of each wheelset".into(),
         operation: "virtual work: Qᵢ = Σ (Fₓ ∂x/∂qᵢ + F_y ∂y/∂qᵢ)".into(),
-        results: vec![
-            ("Q1".into(), generalised[0].clone()),
-            ("Q2".into(), generalised[1].clone()),
-        ],
+        results: vec![("Q1".into(), generalised[0].clone()), ("Q2".into(), generalised[1].clone())],
     });
     Ok(generalised)
 }
@@ -332,8 +274,7 @@ fn lagrange(
     let half = RatFunc::constant(Rational::new(1, 2).unwrap_or(Rational::ONE));
     let qd = |i: usize| RatFunc::from_poly(Poly::var(coordinates.qd[i]));
     let q = |i: usize| RatFunc::from_poly(Poly::var(coordinates.q[i]));
-    let kinetic = &half
-        * &(&(&carrier.mass * &(&qd(0) * &qd(0))) + &(&carrier.yaw_inertia * &(&qd(1) * &qd(1))));
+    let kinetic = &half * &(&(&carrier.mass * &(&qd(0) * &qd(0))) + &(&carrier.yaw_inertia * &(&qd(1) * &qd(1))));
     // Suspension to the body: on each side (c = ±d) a longitudinal spring k₁ and damper d₁
     // at (0, c), deflected by −c·q₂, and a lateral spring k₂ and damper d₂ deflected by q₁.
     let (k1, k2, d1, d2, d) = (sym("k1"), sym("k2"), sym("d1"), sym("d2"), sym("d"));
@@ -351,17 +292,13 @@ fn lagrange(
     let mut equations = [RatFunc::zero(), RatFunc::zero()];
     for i in 0..2 {
         let momentum = kinetic.derivative(coordinates.qd[i]);
-        let lhs = &(&coordinates.time_derivative(&momentum)?
-            + &dissipation.derivative(coordinates.qd[i]))
+        let lhs = &(&coordinates.time_derivative(&momentum)? + &dissipation.derivative(coordinates.qd[i]))
             + &potential.derivative(coordinates.q[i]);
         equations[i] = &lhs - &rail[i];
         suspension_lhs.push((format!("lhs{}", i + 1), lhs));
     }
-    let mut results = vec![
-        ("T".into(), kinetic),
-        ("V_suspension".into(), potential),
-        ("D_suspension".into(), dissipation),
-    ];
+    let mut results =
+        vec![("T".into(), kinetic), ("V_suspension".into(), potential), ("D_suspension".into(), dissipation)];
     results.extend(suspension_lhs);
     results.push(("EOM1".into(), equations[0].clone()));
     results.push(("EOM2".into(), equations[1].clone()));
@@ -376,10 +313,7 @@ fn lagrange(
 }
 
 /// The physical matrix `P(p)` with `P(p)·q = 0` for `q ∝ e^{pt}`.
-fn physical_matrix(
-    coordinates: &Coordinates,
-    equations: &[RatFunc; 2],
-) -> Result<Matrix<RatFunc>, ModelError> {
+fn physical_matrix(coordinates: &Coordinates, equations: &[RatFunc; 2]) -> Result<Matrix<RatFunc>, ModelError> {
     let p = sym(names::P);
     let p2 = &p * &p;
     let mut m = Matrix::zeros(2, 2);
@@ -398,22 +332,15 @@ fn physical_matrix(
                 .chain(&c2.variables())
                 .any(|v| coordinates.all().contains(v))
             {
-                return Err(ModelError::Form(format!(
-                    "equation {} is not linear in the coordinates",
-                    i + 1
-                )));
+                return Err(ModelError::Form(format!("equation {} is not linear in the coordinates", i + 1)));
             }
             let entry = &(&c0 + &(&c1 * &p)) + &(&c2 * &p2);
-            rebuilt = &(&(&rebuilt + &(&c0 * &sym(coordinates.q[k].name())))
-                + &(&c1 * &sym(coordinates.qd[k].name())))
+            rebuilt = &(&(&rebuilt + &(&c0 * &sym(coordinates.q[k].name()))) + &(&c1 * &sym(coordinates.qd[k].name())))
                 + &(&c2 * &sym(coordinates.qdd[k].name()));
             m.set(i, k, entry);
         }
         if rebuilt != *eom {
-            return Err(ModelError::Form(format!(
-                "equation {} has terms free of the coordinates",
-                i + 1
-            )));
+            return Err(ModelError::Form(format!("equation {} has terms free of the coordinates", i + 1)));
         }
     }
     Ok(m)
@@ -444,15 +371,7 @@ struct Slot {
 }
 
 const fn slot(name: &'static str, entry: (usize, usize), s_power: u32, w_power: u32) -> Slot {
-    Slot {
-        name,
-        entry,
-        s_power,
-        w_power,
-        containing: None,
-        divided_by: None,
-        multiplicity: 1,
-    }
+    Slot { name, entry, s_power, w_power, containing: None, divided_by: None, multiplicity: 1 }
 }
 
 /// A derived model.
@@ -487,10 +406,7 @@ impl Model {
     pub fn groups_to_physical(&self, e: &RatFunc) -> Result<RatFunc, ModelError> {
         let mut out = e.clone();
         for g in &self.groups {
-            out = in_step(
-                "groups_to_physical",
-                out.substitute(Var::new(g.name), &g.value),
-            )?;
+            out = in_step("groups_to_physical", out.substitute(Var::new(g.name), &g.value))?;
         }
         Ok(out)
     }
@@ -513,9 +429,7 @@ fn nondimensionalise(physical: &Matrix<RatFunc>) -> Result<Matrix<RatFunc>, Mode
             let e = in_step("WS-NONDIM", e.checked_div(&scales[i]))?;
             for x in [names::S, names::W_INV_SPEED] {
                 if e.denom_contains(var(x)) {
-                    return Err(ModelError::Form(format!(
-                        "entry ({i},{k}) is not polynomial in {x}: {e}"
-                    )));
+                    return Err(ModelError::Form(format!("entry ({i},{k}) is not polynomial in {x}: {e}")));
                 }
             }
             out.set(i, k, e);
@@ -524,54 +438,30 @@ fn nondimensionalise(physical: &Matrix<RatFunc>) -> Result<Matrix<RatFunc>, Mode
     Ok(out)
 }
 
-fn read_groups(
-    nd: &Matrix<RatFunc>,
-    slots: &[Slot],
-    known: &[Group],
-) -> Result<Vec<Group>, ModelError> {
+fn read_groups(nd: &Matrix<RatFunc>, slots: &[Slot], known: &[Group]) -> Result<Vec<Group>, ModelError> {
     let mut groups: Vec<Group> = Vec::new();
     for s in slots {
         let entry = nd.get(s.entry.0, s.entry.1);
-        let c = coefficient(
-            &coefficient(entry, var(names::S), s.s_power)?,
-            var(names::W_INV_SPEED),
-            s.w_power,
-        )?;
+        let c = coefficient(&coefficient(entry, var(names::S), s.s_power)?, var(names::W_INV_SPEED), s.w_power)?;
         let c = match s.containing {
             Some(x) => {
                 let x = var(x);
-                let num = Poly::from_terms(
-                    c.numer()
-                        .terms()
-                        .iter()
-                        .filter(|t| t.0.exponent(x) > 0)
-                        .cloned(),
-                );
+                let num = Poly::from_terms(c.numer().terms().iter().filter(|t| t.0.exponent(x) > 0).cloned());
                 RatFunc::over_denominator_of(num, &c)
             }
             None => c,
         };
-        let mut value = in_step(
-            "groups",
-            c.checked_div(&RatFunc::constant(Rational::integer(s.multiplicity))),
-        )?;
+        let mut value = in_step("groups", c.checked_div(&RatFunc::constant(Rational::integer(s.multiplicity))))?;
         if let Some(divisor) = s.divided_by {
             let g = groups
                 .iter()
                 .chain(known)
                 .find(|g| g.name == divisor)
-                .ok_or_else(|| {
-                    ModelError::Form(format!("group {divisor} must be read before {}", s.name))
-                })?;
+                .ok_or_else(|| ModelError::Form(format!("group {divisor} must be read before {}", s.name)))?;
             value = in_step("groups", value.checked_div(&g.value))?;
         }
-        let mut defined_by = format!(
-            "coefficient of s^{} w^{} in entry ({},{})",
-            s.s_power,
-            s.w_power,
-            s.entry.0 + 1,
-            s.entry.1 + 1
-        );
+        let mut defined_by =
+            format!("coefficient of s^{} w^{} in entry ({},{})", s.s_power, s.w_power, s.entry.0 + 1, s.entry.1 + 1);
         if let Some(x) = s.containing {
             defined_by.push_str(&format!(", terms containing {x}"));
         }
@@ -581,11 +471,7 @@ fn read_groups(
         if let Some(d) = s.divided_by {
             defined_by = format!("({defined_by}) / {d}");
         }
-        groups.push(Group {
-            name: s.name,
-            value,
-            defined_by,
-        });
+        groups.push(Group { name: s.name, value, defined_by });
     }
     Ok(groups)
 }
@@ -611,10 +497,7 @@ fn express_in_groups(c: &RatFunc, groups: &[Group]) -> Option<Poly> {
             let product = &g.value * &h.value;
             for k in multiples {
                 if *c == &RatFunc::constant(Rational::integer(k)) * &product {
-                    return Some(
-                        (&Poly::symbol(g.name) * &Poly::symbol(h.name))
-                            .scale(&Rational::integer(k)),
-                    );
+                    return Some((&Poly::symbol(g.name) * &Poly::symbol(h.name)).scale(&Rational::integer(k)));
                 }
             }
             if *c == &g.value + &h.value {
@@ -660,8 +543,7 @@ fn group_matrix(nd: &Matrix<RatFunc>, groups: &[Group]) -> Result<Matrix<Poly>, 
 fn check_grouping(model: &Model) -> Result<(), ModelError> {
     for i in 0..2 {
         for k in 0..2 {
-            let back =
-                model.groups_to_physical(&RatFunc::from_poly(model.grouped.get(i, k).clone()))?;
+            let back = model.groups_to_physical(&RatFunc::from_poly(model.grouped.get(i, k).clone()))?;
             if back != *model.nondimensional.get(i, k) {
                 return Err(ModelError::Form(format!(
                     "grouped entry ({},{}) does not reproduce the derived one",
@@ -677,33 +559,21 @@ fn check_grouping(model: &Model) -> Result<(), ModelError> {
 const WHEELSET_SLOTS: &[Slot] = &[
     slot("mu_p", (0, 0), 1, 1),
     slot("zeta2", (0, 0), 1, 0),
-    Slot {
-        containing: Some("k2"),
-        ..slot("eps2", (0, 0), 0, 0)
-    },
-    Slot {
-        containing: Some("W"),
-        ..slot("eps2b", (0, 0), 0, 0)
-    },
+    Slot { containing: Some("k2"), ..slot("eps2", (0, 0), 0, 0) },
+    Slot { containing: Some("W"), ..slot("eps2b", (0, 0), 0, 0) },
     slot("eps2bb", (0, 0), 0, 0),
     slot("mu", (1, 1), 1, 1),
     slot("zeta1", (1, 1), 1, 0),
     slot("j", (1, 1), 2, 0),
     slot("eps1", (1, 1), 0, 0),
-    Slot {
-        divided_by: Some("mu"),
-        ..slot("alpha", (1, 0), 0, 0)
-    },
+    Slot { divided_by: Some("mu"), ..slot("alpha", (1, 0), 0, 0) },
 ];
 
 const BOGIE_SLOTS: &[Slot] = &[
     slot("gamma", (0, 0), 2, 0),
     slot("eps2s", (0, 0), 0, 0),
     slot("jbar", (1, 1), 2, 0),
-    Slot {
-        multiplicity: 2,
-        ..slot("mubar", (1, 1), 1, 1)
-    },
+    Slot { multiplicity: 2, ..slot("mubar", (1, 1), 1, 1) },
     slot("eps1s", (1, 1), 0, 0),
 ];
 
@@ -712,33 +582,10 @@ pub fn wheelset() -> Result<Model, ModelError> {
     let mut derivation = Derivation::default();
     let contact = contact_geometry(&mut derivation)?;
     let coordinates = Coordinates::lateral_and_yaw();
-    let rail = rail_forces(
-        &coordinates,
-        &[MountedWheelset { offset: int(0) }],
-        &contact,
-        &mut derivation,
-        "WS",
-    )?;
-    let carrier = Carrier {
-        mass: sym("m"),
-        yaw_inertia: sym("C"),
-    };
-    let equations = lagrange(
-        &coordinates,
-        &carrier,
-        &rail,
-        &mut derivation,
-        "WS-LAGRANGE",
-    )?;
-    finish(
-        "wheelset",
-        derivation,
-        &coordinates,
-        &equations,
-        WHEELSET_SLOTS,
-        &[],
-        "WS",
-    )
+    let rail = rail_forces(&coordinates, &[MountedWheelset { offset: int(0) }], &contact, &mut derivation, "WS")?;
+    let carrier = Carrier { mass: sym("m"), yaw_inertia: sym("C") };
+    let equations = lagrange(&coordinates, &carrier, &rail, &mut derivation, "WS-LAGRANGE")?;
+    finish("wheelset", derivation, &coordinates, &equations, WHEELSET_SLOTS, &[], "WS")
 }
 
 /// Derives the rigid bogie: two wheelsets at `±b = ±βl` in a rigid frame (eq. 41).
@@ -747,37 +594,14 @@ pub fn bogie() -> Result<Model, ModelError> {
     let mut derivation = Derivation::default();
     let contact = contact_geometry(&mut derivation)?;
     let coordinates = Coordinates::lateral_and_yaw();
-    let mounted = [
-        MountedWheelset { offset: sym("b") },
-        MountedWheelset { offset: -&sym("b") },
-    ];
+    let mounted = [MountedWheelset { offset: sym("b") }, MountedWheelset { offset: -&sym("b") }];
     let rail = rail_forces(&coordinates, &mounted, &contact, &mut derivation, "BG")?;
-    let carrier = Carrier {
-        mass: sym("Mb"),
-        yaw_inertia: sym("Ib"),
-    };
-    let equations = lagrange(
-        &coordinates,
-        &carrier,
-        &rail,
-        &mut derivation,
-        "BG-LAGRANGE",
-    )?;
-    let mut model = finish(
-        "bogie",
-        derivation,
-        &coordinates,
-        &equations,
-        BOGIE_SLOTS,
-        &wheelset_groups,
-        "BG",
-    )?;
+    let carrier = Carrier { mass: sym("Mb"), yaw_inertia: sym("Ib") };
+    let equations = lagrange(&coordinates, &carrier, &rail, &mut derivation, "BG-LAGRANGE")?;
+    let mut model = finish("bogie", derivation, &coordinates, &equations, BOGIE_SLOTS, &wheelset_groups, "BG")?;
     // The wheelset groups keep their meaning; β = b/l is a group too.
-    let beta = Group {
-        name: "beta",
-        value: in_step("BG", sym("b").checked_div(&sym("l")))?,
-        defined_by: "b / l".into(),
-    };
+    let beta =
+        Group { name: "beta", value: in_step("BG", sym("b").checked_div(&sym("l")))?, defined_by: "b / l".into() };
     model.groups.push(beta);
     Ok(model)
 }
@@ -793,11 +617,7 @@ fn finish(
 ) -> Result<Model, ModelError> {
     let physical = physical_matrix(coordinates, equations)?;
     derivation.push(Step {
-        id: if prefix == "WS" {
-            "WS-PHYSICAL-MATRIX"
-        } else {
-            "BG-PHYSICAL-MATRIX"
-        },
+        id: if prefix == "WS" { "WS-PHYSICAL-MATRIX" } else { "BG-PHYSICAL-MATRIX" },
         title: "Physical matrix P(p)",
         input: "equations of motion, linear in q, q̇, q̈".into(),
         operation: "q ∝ e^{pt}: entry (i,k) = ∂EOMᵢ/∂q_k + p ∂EOMᵢ/∂q̇_k + p² ∂EOMᵢ/∂q̈_k".into(),
@@ -805,21 +625,14 @@ fn finish(
     });
     let nondimensional = nondimensionalise(&physical)?;
     derivation.push(Step {
-        id: if prefix == "WS" {
-            "WS-NONDIM"
-        } else {
-            "BG-NONDIM"
-        },
+        id: if prefix == "WS" { "WS-NONDIM" } else { "BG-NONDIM" },
         title: "Non-dimensional equations (eq. 9 / 41)",
         input: "q₁ = l φ₁, q₂ = φ₂, d/dt = (V₀/l) s, V = V₀/w".into(),
         operation: "substitute; divide the force row by m V₀²/l and the moment row by m V₀²".into(),
         results: matrix_results("G", &nondimensional),
     });
     let mut groups = read_groups(&nondimensional, slots, known)?;
-    let own_results = groups
-        .iter()
-        .map(|g| (g.name.to_owned(), g.value.clone()))
-        .collect();
+    let own_results = groups.iter().map(|g| (g.name.to_owned(), g.value.clone())).collect();
     groups.extend(known.iter().cloned());
     // Prefer the composite total stiffness over its parts when both match.
     let mut candidates = groups.clone();
@@ -829,17 +642,11 @@ fn finish(
         id: if prefix == "WS" { "WS-GROUPS" } else { "BG-GROUPS" },
         title: "Non-dimensional groups",
         input: "the coefficients of the non-dimensional matrix".into(),
-        operation: "name each coefficient; re-express every entry in the names and check it reproduces the matrix".into(),
+        operation: "name each coefficient; re-express every entry in the names and check it reproduces the matrix"
+            .into(),
         results: own_results,
     });
-    let model = Model {
-        kind,
-        derivation,
-        physical,
-        nondimensional,
-        groups,
-        grouped,
-    };
+    let model = Model { kind, derivation, physical, nondimensional, groups, grouped };
     check_grouping(&model)?;
     Ok(model)
 }

@@ -26,14 +26,7 @@ pub fn chain_matrix(n: usize) -> PolyMatrix {
     let mut m = PolyMatrix::zeros(2 * n, 2 * n);
     for i in 0..n {
         let sym = |base: &str| Poly::symbol(&format!("{base}_{i}"));
-        let (mup, e2, mu, alpha, j, e1) = (
-            sym("mup"),
-            sym("e2"),
-            sym("mu"),
-            sym("alpha"),
-            sym("j"),
-            sym("e1"),
-        );
+        let (mup, e2, mu, alpha, j, e1) = (sym("mup"), sym("e2"), sym("mu"), sym("alpha"), sym("j"), sym("e1"));
         let (r, c) = (2 * i, 2 * i + 1);
         m.set(r, r, &(&s2 + &(&(&mup * &w) * &s)) + &e2);
         m.set(r, c, -&mup);

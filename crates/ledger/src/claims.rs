@@ -1,0 +1,177 @@
+//! The claims ledger as data: `derivations/claims.toml`.
+//!
+//! Every claim carries a stable ID (`W65-…`), where it stands in the paper,
+//! what the paper prints (a formula in the parser's syntax, or a number with
+//! its unit — the printed precision sets the tolerance) and what it is
+//! checked against (a derived expression or a computed quantity).
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// The whole ledger file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ledger {
+    /// Bibliographic data.
+    pub paper: Paper,
+    /// The paper's own printed, rounded intermediate values, per example.
+    pub intermediates: BTreeMap<String, Intermediates>,
+    /// The claims, in ledger order.
+    #[serde(rename = "claim")]
+    pub claims: Vec<Claim>,
+}
+
+/// The paper.
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct Paper {
+    /// Title.
+    pub title: String,
+    /// Author.
+    pub author: String,
+    /// Year.
+    pub year: u32,
+    /// Journal reference.
+    pub journal: String,
+}
+
+/// Printed intermediate values of one example.
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct Intermediates {
+    /// Where they are printed.
+    pub source: String,
+    /// Symbol → printed value (as text, so the precision is kept).
+    pub values: BTreeMap<String, String>,
+}
+
+/// What kind of statement a claim is.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ClaimKind {
+    /// `lhs = rhs`, compared with a derived expression.
+    Formula,
+    /// `expr = 0`: the zero set is compared (equal up to a non-zero factor).
+    Equation,
+    /// `expr > 0`, compared with a derived condition up to a positive factor.
+    Inequality,
+    /// A 2×2 matrix of equations of motion.
+    Matrix,
+    /// A printed number.
+    Value,
+    /// A statement checked by a computed predicate.
+    Qualitative,
+}
+
+/// One claim of the paper.
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct Claim {
+    /// Stable citation ID.
+    pub id: String,
+    /// Where it stands in the paper.
+    pub source: String,
+    /// Report topic.
+    pub topic: String,
+    /// Kind of statement.
+    pub kind: ClaimKind,
+    /// One-line description.
+    pub title: String,
+    /// The printed statement: `lhs = rhs` or an expression (formula kinds), a number (values),
+    /// or the sentence (qualitative).
+    #[serde(default)]
+    pub printed: String,
+    /// For matrices: the printed rows.
+    #[serde(default)]
+    pub matrix: Vec<Vec<String>>,
+    /// How the OCR text was read, where it is ambiguous.
+    #[serde(default)]
+    pub reading: String,
+    /// Name of the derived expression it is compared with.
+    #[serde(default)]
+    pub derived: String,
+    /// Definitions substituted into the printed side first (`delta1 = "mu*w + zeta1"`).
+    #[serde(default, rename = "where")]
+    pub definitions: BTreeMap<String, String>,
+    /// Assumptions under which the printed form is meant (`f_p = "f"`).
+    #[serde(default)]
+    pub assume: BTreeMap<String, String>,
+    /// For approximations: the symbols that are large.
+    #[serde(default)]
+    pub large: Vec<String>,
+    /// Reduce modulo the critical-point relations of this model (`wheelset` or `bogie`).
+    #[serde(default)]
+    pub at_critical: String,
+    /// For values: the computed quantity.
+    #[serde(default)]
+    pub quantity: String,
+    /// For values: the unit.
+    #[serde(default)]
+    pub unit: String,
+    /// For qualitative claims: the computed predicate.
+    #[serde(default)]
+    pub predicate: String,
+    /// Free-text note for the report.
+    #[serde(default)]
+    pub note: String,
+    /// For a value that the paper computes by one of its own formulas: the ID of that
+    /// formula claim, whose printed side is evaluated at the printed intermediates.
+    #[serde(default)]
+    pub formula: String,
+    /// Why the claim cannot be checked here (then it is `not-checkable`).
+    #[serde(default)]
+    pub not_checkable: String,
+}
+
+/// Reads and parses the ledger file.
+pub fn load(path: &Path) -> Result<Ledger, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Parses ledger text; checks that IDs are unique.
+pub fn parse(text: &str) -> Result<Ledger, String> {
+    let ledger: Ledger = toml::from_str(text).map_err(|e| e.to_string())?;
+    let mut seen = std::collections::BTreeSet::new();
+    for c in &ledger.claims {
+        if !seen.insert(c.id.as_str()) {
+            return Err(format!("claim ID {} is used twice", c.id));
+        }
+    }
+    Ok(ledger)
+}
+
+/// The number of decimal places and significant figures of a printed number, and its value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PrintedNumber {
+    /// The value.
+    pub value: f64,
+    /// Half a unit in the last printed digit.
+    pub half_unit: f64,
+}
+
+/// Reads `"94.9"` as 94.9 ± 0.05, `"160"` as 160 ± 0.5, `"-89.04"` as −89.04 ± 0.005.
+pub fn printed_number(text: &str) -> Option<PrintedNumber> {
+    let t = text.trim();
+    let value: f64 = t.parse().ok()?;
+    let mantissa = t.split(['e', 'E']).next()?;
+    let exponent: i32 = t.split(['e', 'E']).nth(1).map_or(Some(0), |e| e.parse().ok())?;
+    let decimals = mantissa.split('.').nth(1).map_or(0, str::len) as i32;
+    Some(PrintedNumber { value, half_unit: 0.5 * 10f64.powi(exponent - decimals) })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printed_precision() {
+        assert!((printed_number("94.9").unwrap().half_unit - 0.05).abs() < 1e-15);
+        let p = printed_number("160").unwrap();
+        assert_eq!((p.value, p.half_unit), (160.0, 0.5));
+        let p = printed_number("-89.04").unwrap();
+        assert!((p.half_unit - 0.005).abs() < 1e-15);
+        assert!(printed_number("abc").is_none());
+    }
+}

@@ -1,0 +1,307 @@
+//! The derived side of every formula claim: expressions computed from the
+//! models of the `raildyn` crate, never typed in.
+//!
+//! Names are `model.quantity` (`wheelset.vc_sq`, `bogie.G_undamped`, …); each
+//! is computed by a general operation on the derived model: a determinant,
+//! a Hurwitz minor, a coefficient, a limit, a leading order.
+
+use algebra::{Matrix, Poly, RatFunc, Rational, Var};
+use raildyn::model::names;
+use raildyn::stability::{CriticalPoint, critical_point, undamped};
+use raildyn::{Model, ModelError};
+use std::collections::BTreeMap;
+
+/// A derived expression.
+#[derive(Clone, Debug)]
+pub enum Derived {
+    /// A scalar.
+    Scalar(RatFunc),
+    /// A matrix of equations of motion.
+    Matrix(Matrix<Poly>),
+}
+
+/// All models and derived expressions.
+pub struct Symbolic {
+    /// The wheelset.
+    pub wheelset: Model,
+    /// The bogie.
+    pub bogie: Model,
+    /// Exact critical point of the undamped wheelset.
+    pub wheelset_critical: CriticalPoint,
+    /// Exact critical point of the undamped bogie.
+    pub bogie_critical: CriticalPoint,
+    entries: BTreeMap<String, Derived>,
+}
+
+fn var(name: &str) -> Var {
+    Var::new(name)
+}
+
+fn rf(p: &Poly) -> RatFunc {
+    RatFunc::from_poly(p.clone())
+}
+
+fn err(what: &str, e: algebra::AlgebraError) -> ModelError {
+    ModelError::Algebra(what.to_owned(), e)
+}
+
+/// The leading-order part of `e` as the listed symbols grow without bound:
+/// substitute `x → x/t` and keep the lowest power of `t` in numerator and denominator.
+pub fn leading_order(e: &RatFunc, large: &[Var]) -> Result<(RatFunc, i64), ModelError> {
+    let t = var("t_order");
+    let inv_t = RatFunc::one().checked_div(&rf(&Poly::var(t))).map_err(|e| err("leading order", e))?;
+    let mut x = e.clone();
+    for v in large {
+        let scaled = &rf(&Poly::var(*v)) * &inv_t;
+        x = x.substitute(*v, &scaled).map_err(|e| err("leading order", e))?;
+    }
+    let lowest = |p: &Poly| -> (Poly, i64) {
+        let k = p.terms().iter().map(|t_| t_.0.exponent(t)).min().unwrap_or(0);
+        (p.coefficient(t, k), k as i64)
+    };
+    let (n, kn) = lowest(x.numer());
+    let den = x.denom();
+    let (d, kd) = lowest(&den);
+    Ok((RatFunc::new(n, d).map_err(|e| err("leading order", e))?, kn - kd))
+}
+
+/// The damping factor `−Re λ/|Im λ|` of the oscillatory root as `v → 0`, squared:
+/// with `s = x/w`, the leading order in `w` of the characteristic polynomial is a
+/// quadratic `a x² + b x + c`, whose damping factor is `b/(2√(ac))`.
+pub fn low_speed_damping_sq(characteristic: &Poly) -> Result<RatFunc, ModelError> {
+    let (s, w, x) = (var(names::S), var(names::W_INV_SPEED), var("x_slow"));
+    // s = x·v: substitute and collect the highest power of w·… by the lowest power of v.
+    let v = var("v_slow");
+    let substituted = characteristic.substitute(s, &(&Poly::var(x) * &Poly::var(v)));
+    // w = 1/v: multiply by v^k with k = max degree in w.
+    let k = characteristic.degree_in(w).unwrap_or(0);
+    let mut cleared = Poly::zero();
+    for (i, c) in substituted.coefficients_in(w).iter().enumerate() {
+        cleared = &cleared + &(c * &Poly::var(v).pow(k - i as u32));
+    }
+    let lowest = cleared.terms().iter().map(|t| t.0.exponent(v)).min().unwrap_or(0);
+    let quadratic = cleared.coefficient(v, lowest);
+    let coefficients = quadratic.coefficients_in(x);
+    if coefficients.len() != 3 {
+        return Err(ModelError::Form(format!("low-speed limit is not a quadratic in x: {quadratic}")));
+    }
+    let (c, b, a) = (&coefficients[0], &coefficients[1], &coefficients[2]);
+    let num = b * b;
+    let den = &(a * c).scale(&Rational::integer(4));
+    RatFunc::new(num, den.clone()).map_err(|e| err("low-speed damping", e))
+}
+
+/// `(Re, Im)` of a polynomial in `s` at `s = iν` (ν a real symbol).
+pub fn at_imaginary(p: &Poly, nu: Var) -> (Poly, Poly) {
+    let s = var(names::S);
+    let mut re = Poly::zero();
+    let mut im = Poly::zero();
+    for (k, c) in p.coefficients_in(s).iter().enumerate() {
+        let term = c * &Poly::var(nu).pow(k as u32);
+        match k % 4 {
+            0 => re = &re + &term,
+            1 => im = &im + &term,
+            2 => re = &re - &term,
+            _ => im = &im - &term,
+        }
+    }
+    (re, im)
+}
+
+/// The kinematic system: stiffnesses, suspension dampings and inertia removed (eq. 10).
+fn kinematic(grouped: &Matrix<Poly>, keep_damping: bool) -> Matrix<Poly> {
+    let s = var(names::S);
+    let removed = |v: Var| {
+        let n = v.name();
+        let stiffness = n.starts_with("eps");
+        let damping = n.starts_with("zeta") && !keep_damping;
+        (stiffness || damping).then_some(Rational::ZERO)
+    };
+    grouped.map(|p| {
+        let p = p.partial_eval(&removed);
+        Poly::from_terms(p.terms().iter().filter(|t| t.0.exponent(s) < 2).cloned())
+    })
+}
+
+/// `ν²` of the single oscillatory constituent of a kinematic system `det = c₂s² + c₀`.
+fn kinematic_nu_sq(m: &Matrix<Poly>) -> Result<RatFunc, ModelError> {
+    let s = var(names::S);
+    let det = m.det().map_err(|e| err("kinematic determinant", e))?;
+    let c = det.coefficients_in(s);
+    if c.len() != 3 || !c[1].is_zero() {
+        return Err(ModelError::Form(format!("kinematic determinant is not c2 s^2 + c0: {det}")));
+    }
+    rf(&c[0]).checked_div(&rf(&c[2])).map_err(|e| err("kinematic frequency", e))
+}
+
+impl Symbolic {
+    /// Derives both models and every named expression.
+    pub fn derive() -> Result<Symbolic, ModelError> {
+        let wheelset = raildyn::wheelset()?;
+        let bogie = raildyn::bogie()?;
+        let wheelset_critical = critical_point(&undamped(&wheelset.grouped))?;
+        let bogie_critical = critical_point(&undamped(&bogie.grouped))?;
+        let mut s = Symbolic { wheelset, bogie, wheelset_critical, bogie_critical, entries: BTreeMap::new() };
+        s.fill()?;
+        Ok(s)
+    }
+
+    fn put(&mut self, name: &str, e: RatFunc) {
+        self.entries.insert(name.to_owned(), Derived::Scalar(e));
+    }
+
+    fn fill(&mut self) -> Result<(), ModelError> {
+        // Derivation-step results of the wheelset (contact, creep, Lagrange).
+        let steps: Vec<(String, RatFunc)> = self
+            .wheelset
+            .derivation
+            .steps
+            .iter()
+            .flat_map(|st| st.results.iter().map(move |(n, e)| (format!("{}:{}", st.id, n), e.clone())))
+            .collect();
+        for (n, e) in steps {
+            self.put(&n, e);
+        }
+        let bogie_steps: Vec<(String, RatFunc)> = self
+            .bogie
+            .derivation
+            .steps
+            .iter()
+            .filter(|st| st.id.starts_with("BG"))
+            .flat_map(|st| st.results.iter().map(move |(n, e)| (format!("{}:{}", st.id, n), e.clone())))
+            .collect();
+        for (n, e) in bogie_steps {
+            self.put(&n, e);
+        }
+        let groups: Vec<(String, RatFunc)> =
+            self.bogie.groups.iter().map(|g| (format!("group.{}", g.name), g.value.clone())).collect();
+        for (n, e) in groups {
+            self.put(&n, e);
+        }
+        let w = var(names::W_INV_SPEED);
+        for (prefix, model_is_wheelset) in [("wheelset", true), ("bogie", false)] {
+            let (model, cp) = if model_is_wheelset {
+                (self.wheelset.clone(), self.wheelset_critical.clone())
+            } else {
+                (self.bogie.clone(), self.bogie_critical.clone())
+            };
+            let grouped = model.grouped.clone();
+            let g0 = undamped(&grouped);
+            let char_damped = grouped.det().map_err(|e| err("characteristic polynomial", e))?;
+            let char0 = g0.det().map_err(|e| err("characteristic polynomial", e))?;
+            let kin = kinematic(&grouped, false);
+            let kin_damped = kinematic(&grouped, true);
+            let large = [var("mu"), var("mu_p"), var("mubar")];
+            let (v0_sq, _) = leading_order(&cp.speed_sq, &large)?;
+            let low = low_speed_damping_sq(&char0)?;
+            let nu_kin = kinematic_nu_sq(&kin)?;
+            let nu_kin_damped = kinematic_nu_sq(&kin_damped)?;
+            self.entries.insert(format!("{prefix}.G"), Derived::Matrix(grouped.clone()));
+            self.entries.insert(format!("{prefix}.G_undamped"), Derived::Matrix(g0.clone()));
+            self.entries.insert(format!("{prefix}.G_kinematic"), Derived::Matrix(kin));
+            self.entries.insert(format!("{prefix}.G_kinematic_damped"), Derived::Matrix(kin_damped));
+            let s = var(names::S);
+            for (k, p) in char0.coefficients_in(s).iter().enumerate() {
+                self.put(&format!("{prefix}.p{k}"), rf(p));
+            }
+            for (k, p) in char_damped.coefficients_in(s).iter().enumerate() {
+                self.put(&format!("{prefix}.damped.p{k}"), rf(p));
+            }
+            self.put(&format!("{prefix}.characteristic"), rf(&char0));
+            self.put(&format!("{prefix}.delta3"), rf(&cp.hurwitz[2]));
+            self.put(&format!("{prefix}.vc_sq"), cp.speed_sq.clone());
+            self.put(&format!("{prefix}.wc_sq"), cp.speed_sq.recip().map_err(|e| err("w_c²", e))?);
+            self.put(&format!("{prefix}.nuc_sq"), cp.frequency_sq.clone());
+            self.put(&format!("{prefix}.v0_sq"), v0_sq.clone());
+            self.put(&format!("{prefix}.low_speed_damping_sq"), low);
+            self.put(&format!("{prefix}.kinematic_nu_sq"), nu_kin.clone());
+            self.put(&format!("{prefix}.kinematic_damped_nu_sq"), nu_kin_damped);
+            // Kinematic circular frequency in physical terms: ω² = ν² (V₀/l)², with w = V₀/V.
+            let (v0, l, v) = (rf(&Poly::symbol("V0")), rf(&Poly::symbol("l")), rf(&Poly::symbol("V")));
+            let w_value = v0.checked_div(&v).map_err(|e| err("ω", e))?;
+            let omega_sq = (&nu_kin * &(&v0 * &v0)).checked_div(&(&l * &l)).map_err(|e| err("ω", e))?;
+            let omega_sq = omega_sq.substitute(w, &w_value).map_err(|e| err("ω", e))?;
+            self.put(&format!("{prefix}.kinematic_omega_sq"), model.groups_to_physical(&omega_sq)?);
+            // Dimensional approximate critical speed squared, V₀² v₀² (eq. 34).
+            let dimensional = &v0_sq * &(&v0 * &v0);
+            self.put(&format!("{prefix}.vcrit_dimensional_sq"), model.groups_to_physical(&dimensional)?);
+            // Damped model: frequency at the boundary p₁/p₃, and the critical conicity (Δ₃ linear in α).
+            let hd = algebra::Hurwitz::new(&char_damped, s).map_err(|e| err("Hurwitz", e))?;
+            let nuc_damped = rf(&hd.p(1)).checked_div(&rf(&hd.p(3))).map_err(|e| err("ν_c²", e))?;
+            self.put(&format!("{prefix}.damped.nuc_sq"), nuc_damped);
+            let d3 = hd.determinants().map_err(|e| err("Hurwitz", e))?[2].clone();
+            let alpha = var("alpha");
+            let c = d3.coefficients_in(alpha);
+            if c.len() == 2 {
+                let alpha_c = (-&rf(&c[0])).checked_div(&rf(&c[1])).map_err(|e| err("α_c", e))?;
+                self.put(&format!("{prefix}.damped.alpha_c"), alpha_c);
+            }
+            // Stable at all speeds when Δ₃ = w^k (c₁ w² + c₀) has no root w² > 0: the condition c₀ > 0.
+            let k = cp.hurwitz[2].monomial_gcd().exponent(w);
+            self.put(&format!("{prefix}.stable_all_speeds_condition"), rf(&cp.hurwitz[2].coefficient(w, k)));
+            self.put(&format!("{prefix}.damped.delta3"), rf(&d3));
+            // Decreasing R is stabilising where ∂(V₀²v₀²)/∂R < 0.
+            let vdim = model.groups_to_physical(&dimensional)?;
+            self.put(&format!("{prefix}.stabilising_tread_condition"), -&vdim.derivative(var("R")));
+            // Power balance: φ̇₁·(row 1) + φ̇₂·(row 2) of the undamped equations in the time domain.
+            self.put(&format!("{prefix}.power_balance"), rf(&power_balance(&g0)));
+            // Mode at the critical point: Φ₁/Φ₂ from the yaw row, −G₂₂(iν)/G₂₁.
+            let nu = var("nu");
+            let (re22, im22) = at_imaginary(g0.get(1, 1), nu);
+            let g21 = rf(g0.get(1, 0));
+            let re = (-&rf(&re22)).checked_div(&g21).map_err(|e| err("mode", e))?;
+            let im = (-&rf(&im22)).checked_div(&g21).map_err(|e| err("mode", e))?;
+            let modulus_sq = &(&re * &re) + &(&im * &im);
+            self.put(&format!("{prefix}.phi_ratio_re"), re.clone());
+            self.put(&format!("{prefix}.phi_ratio_im"), im.clone());
+            self.put(&format!("{prefix}.tan_theta"), im.checked_div(&re).map_err(|e| err("θ", e))?);
+            self.put(&format!("{prefix}.amplitude_ratio_sq"), modulus_sq.recip().map_err(|e| err("a₂/a₁", e))?);
+            // Lateral natural frequency: entry (1,1) without creep and damping, c₀/c₂.
+            let lateral = kinematic_free_entry(g0.get(0, 0));
+            let cs = lateral.coefficients_in(s);
+            if cs.len() == 3 {
+                let nat = rf(&cs[0]).checked_div(&rf(&cs[2])).map_err(|e| err("natural frequency", e))?;
+                self.put(&format!("{prefix}.lateral_natural_nu_sq"), nat);
+            }
+        }
+        Ok(())
+    }
+
+    /// The derived expression called `name`.
+    pub fn get(&self, name: &str) -> Option<&Derived> {
+        self.entries.get(name)
+    }
+
+    /// All names, sorted.
+    pub fn names(&self) -> impl Iterator<Item = &String> {
+        self.entries.keys()
+    }
+
+    /// The model a derived name belongs to (for expanding groups into physical quantities).
+    pub fn model_for(&self, name: &str) -> &Model {
+        if name.starts_with("bogie") || name.starts_with("BG") { &self.bogie } else { &self.wheelset }
+    }
+}
+
+/// `Σᵢ φ̇ᵢ (G φ)ᵢ` with `sᵏφⱼ` read as the k-th derivative `phij`, `phijd`, `phijdd`.
+fn power_balance(g: &Matrix<Poly>) -> Poly {
+    let s = var(names::S);
+    let signal = |j: usize, k: usize| Poly::symbol(&format!("phi{}{}", j + 1, "d".repeat(k)));
+    let mut total = Poly::zero();
+    for i in 0..g.rows() {
+        let mut row = Poly::zero();
+        for j in 0..g.cols() {
+            for (k, c) in g.get(i, j).coefficients_in(s).iter().enumerate() {
+                row = &row + &(c * &signal(j, k));
+            }
+        }
+        total = &total + &(&signal(i, 1) * &row);
+    }
+    total
+}
+
+/// Entry (1,1) with the creep terms (those with `w`) removed: the uncoupled lateral oscillator.
+fn kinematic_free_entry(p: &Poly) -> Poly {
+    let w = var(names::W_INV_SPEED);
+    Poly::from_terms(p.terms().iter().filter(|t| t.0.exponent(w) == 0).cloned())
+}

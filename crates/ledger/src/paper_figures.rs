@@ -1,0 +1,153 @@
+//! The paper's figures 4, 6, 7 and 8, regenerated from computed data.
+
+use crate::check::Context;
+use crate::derived::Derived;
+use crate::figures::{Chart, Marker, Scale, Series, VLine, render_svg};
+use crate::quantities::compute;
+use raildyn::evaluate::{Bindings, evaluate};
+use raildyn::stability::{state_matrix, undamped};
+
+fn log_space(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|i| a * (b / a).powf(i as f64 / (n - 1) as f64)).collect()
+}
+
+fn vc_ft_s(ctx: &Context, b: &Bindings) -> Option<f64> {
+    compute(&ctx.symbolic, "wheelset", "critical_speed", b).ok().map(|c| c.value)
+}
+
+fn vc_formula(ctx: &Context, name: &str, b: &Bindings) -> Option<f64> {
+    let Some(Derived::Scalar(e)) = ctx.symbolic.get(name) else { return None };
+    let x = e.eval_f64(&|v: algebra::Var| b.get(v.name()).copied()).ok()?;
+    (x > 0.0).then(|| x.sqrt() * b["V0"])
+}
+
+/// Fig. 4: the oscillatory roots of the wheelset as the speed rises.
+pub fn fig4(ctx: &Context) -> Result<String, String> {
+    let b = &ctx.wheelset.raw;
+    let g0 = undamped(&ctx.symbolic.wheelset.grouped);
+    let speeds: Vec<f64> = (1..=150).map(|i| i as f64 * 0.01).collect();
+    let family = |v: f64| {
+        state_matrix(&g0, b, 1.0 / v)
+            .map_err(|_| numeric::NumericError::InvalidArgument { what: "v", reason: "state matrix" })
+    };
+    let locus = numeric::root_locus(family, &speeds).map_err(|e| e.to_string())?;
+    let mut chart = Chart::new(
+        "Fig. 4 — oscillatory root of the wheelset as speed rises (v = 0.01 … 1.5)",
+        "real part η (non-dimensional)",
+        "imaginary part ν (non-dimensional)",
+    )
+    .with_zero_lines(true);
+    for (k, branch) in locus.branches.iter().enumerate() {
+        // The oscillatory constituent: the branch with the smallest modulus at the top speed.
+        let points: Vec<(f64, f64)> =
+            branch.iter().map(|(_, z)| (z.re, z.im)).filter(|p| p.1 > 0.0 && p.0.abs() < 0.5).collect();
+        if points.len() > 10 {
+            chart = chart.with_series(Series::line(format!("branch {}", k + 1), points));
+        }
+    }
+    let vc = vc_ft_s(ctx, b).ok_or("no critical speed")? / b["V0"];
+    let nu = compute(&ctx.symbolic, "wheelset", "critical_frequency", b)?.value * 2.0 * std::f64::consts::PI * b["l"]
+        / b["V0"];
+    chart = chart.with_marker(Marker::new(format!("critical: v_c = {:.4}", vc), 0.0, nu));
+    render_svg(&chart).map_err(|e| e.to_string())
+}
+
+/// Fig. 6: critical speed against the creep coefficient μ = μ′.
+pub fn fig6(ctx: &Context) -> Result<String, String> {
+    let b = &ctx.wheelset.raw;
+    let mut exact = Vec::new();
+    let mut approx = Vec::new();
+    for mu in log_space(0.3, 3000.0, 160) {
+        let mut p = b.clone();
+        p.insert("mu".into(), mu);
+        p.insert("mu_p".into(), mu);
+        exact.push(vc_formula(ctx, "wheelset.vc_sq", &p).map_or(Series::BREAK, |v| (mu, v)));
+        if let Some(v) = vc_formula(ctx, "wheelset.v0_sq", &p) {
+            approx.push((mu, v));
+        }
+    }
+    let example = vc_ft_s(ctx, b).ok_or("no critical speed")?;
+    let chart = Chart::new(
+        "Fig. 6 — critical speed of the wheelset against creep coefficient μ = μ′",
+        "μ = μ′",
+        "critical speed (ft/s)",
+    )
+    .with_x_scale(Scale::Log10)
+    .with_series(Series::line("exact (Hurwitz Δ₃ = 0)", exact))
+    .with_series(Series::line("approximate, eq. (14)", approx))
+    .with_marker(Marker::new("paper's example", b["mu"], example));
+    render_svg(&chart).map_err(|e| e.to_string())
+}
+
+/// Fig. 7: root locus of the wheelset as μ = μ′ goes from 0 to ∞ at a fixed speed.
+pub fn fig7(ctx: &Context) -> Result<String, String> {
+    let b = ctx.wheelset.raw.clone();
+    let g0 = undamped(&ctx.symbolic.wheelset.grouped);
+    let creep = log_space(0.01, 1000.0, 400);
+    let family = |mu: f64| {
+        let mut p = b.clone();
+        p.insert("mu".into(), mu);
+        p.insert("mu_p".into(), mu);
+        state_matrix(&g0, &p, 1.0 / 0.5)
+            .map_err(|_| numeric::NumericError::InvalidArgument { what: "mu", reason: "state matrix" })
+    };
+    let locus = numeric::root_locus(family, &creep).map_err(|e| e.to_string())?;
+    let mut chart = Chart::new(
+        "Fig. 7 — root locus of the wheelset as μ = μ′ goes from 0.01 to 1000 (v = 0.5)",
+        "real part",
+        "imaginary part",
+    )
+    .with_zero_lines(true)
+    .with_x_range(-3.0, 0.5)
+    .with_y_range(-1.5, 1.5);
+    for (k, branch) in locus.branches.iter().enumerate() {
+        let points: Vec<(f64, f64)> = branch.iter().map(|(_, z)| (z.re.max(-3.0), z.im)).collect();
+        chart = chart.with_series(Series::line(format!("root {}", k + 1), points));
+    }
+    render_svg(&chart).map_err(|e| e.to_string())
+}
+
+/// Fig. 8: critical speed against R′/R (rail-head over tread radius), R′ fixed.
+pub fn fig8(ctx: &Context) -> Result<String, String> {
+    let raw = &ctx.wheelset.raw;
+    let m = &ctx.symbolic.wheelset;
+    let r_p = raw["R_p"];
+    let mut exact = Vec::new();
+    for i in 0..=98 {
+        let ratio = i as f64 / 100.0;
+        let mut p = raw.clone();
+        if ratio == 0.0 {
+            p.remove("R");
+        } else {
+            p.insert("R".into(), r_p / ratio);
+        }
+        for g in &m.groups {
+            if let Ok(x) = evaluate(&g.value, &p) {
+                p.insert(g.name.to_owned(), x);
+            }
+        }
+        if let Some(v) = vc_ft_s(ctx, &p) {
+            exact.push((ratio, v));
+        }
+    }
+    let example = vc_ft_s(ctx, raw).ok_or("no critical speed")?;
+    let chart = Chart::new(
+        "Fig. 8 — critical speed of the wheelset against R′/R (R′ = 0.690 ft)",
+        "R′/R",
+        "critical speed (ft/s)",
+    )
+    .with_series(Series::line("exact critical speed", exact))
+    .with_marker(Marker::new("paper's example (worn)", r_p / raw["R"], example))
+    .with_vline(VLine::new(0.0, "coned"));
+    render_svg(&chart).map_err(|e| e.to_string())
+}
+
+/// All four figures as `(file name, SVG)`.
+pub fn all(ctx: &Context) -> Result<Vec<(&'static str, String)>, String> {
+    Ok(vec![
+        ("fig4-oscillatory-root.svg", fig4(ctx)?),
+        ("fig6-creep.svg", fig6(ctx)?),
+        ("fig7-root-locus.svg", fig7(ctx)?),
+        ("fig8-profile.svg", fig8(ctx)?),
+    ])
+}

@@ -1,0 +1,239 @@
+//! Numbers: the quantities the paper states, computed from parameter sets.
+//!
+//! A parameter set binds the group symbols (and the few physical lengths and
+//! speeds needed for dimensional results). Four sets per example: the raw
+//! physical data through the derived groups, the paper's printed rounded
+//! intermediates, and the coned-wheel variants of both (the coned raw set
+//! comes from the same vehicle with `R = ∞`; the coned intermediates keep the
+//! printed groups and recompute only what coning changes, `α = δ₀l/r₀` and
+//! `ε̄₂ = 0`, from the raw data).
+
+use crate::derived::Symbolic;
+use raildyn::evaluate::{Bindings, group_bindings};
+use raildyn::stability::{critical_speed_from_eigenvalues, undamped};
+use raildyn::vehicle::VehicleSpec;
+use std::f64::consts::PI;
+
+/// The parameter sets of one example.
+#[derive(Clone, Debug)]
+pub struct Example {
+    /// `wheelset` or `bogie`.
+    pub model: &'static str,
+    /// From the raw physical data.
+    pub raw: Bindings,
+    /// From the printed intermediates.
+    pub intermediates: Bindings,
+    /// Raw data, coned wheels.
+    pub raw_coned: Bindings,
+    /// Printed intermediates, coned wheels.
+    pub intermediates_coned: Bindings,
+}
+
+fn coned(spec: &VehicleSpec) -> Result<VehicleSpec, String> {
+    let mut table: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("coned variant: {e}"))?;
+    table.insert("tread_radius".into(), toml::Value::String("inf".into()));
+    VehicleSpec::from_toml_str(&table.to_string(), "coned variant").map_err(|e| e.to_string())
+}
+
+/// Builds the parameter sets of an example from its vehicle file and printed intermediates.
+pub fn example(
+    symbolic: &Symbolic,
+    model: &'static str,
+    spec: &VehicleSpec,
+    printed: &std::collections::BTreeMap<String, String>,
+) -> Result<Example, String> {
+    let m = if model == "bogie" { &symbolic.bogie } else { &symbolic.wheelset };
+    let raw = group_bindings(m, spec).map_err(|e| e.to_string())?;
+    let raw_coned = group_bindings(m, &coned(spec)?).map_err(|e| e.to_string())?;
+    let mut intermediates = raw.clone();
+    for (k, v) in printed {
+        let x: f64 = v.parse().map_err(|_| format!("intermediate {k} = {v:?} is not a number"))?;
+        intermediates.insert(k.clone(), x);
+    }
+    // Composite of printed parts: total lateral stiffness.
+    if printed.contains_key("eps2") && printed.contains_key("eps2b") && !printed.contains_key("eps2bb") {
+        let total = intermediates["eps2"] + intermediates["eps2b"];
+        intermediates.insert("eps2bb".into(), total);
+    }
+    // Quantities the intermediates do not give keep their raw values; say which in the report.
+    let mut intermediates_coned = intermediates.clone();
+    for k in ["alpha", "lambda", "eps", "eps2b"] {
+        intermediates_coned.insert(k.into(), raw_coned[k]);
+    }
+    intermediates_coned.insert("eps2bb".into(), intermediates["eps2"]);
+    if model == "bogie" {
+        intermediates_coned.insert("eps1s".into(), intermediates["eps1"]);
+        intermediates_coned.insert("eps2s".into(), intermediates["eps2"]);
+    }
+    Ok(Example { model, raw, intermediates, raw_coned, intermediates_coned })
+}
+
+fn eval(symbolic: &Symbolic, name: &str, b: &Bindings, extra: &[(&str, f64)]) -> Result<f64, String> {
+    let e = match symbolic.get(name) {
+        Some(crate::derived::Derived::Scalar(e)) => e,
+        _ => return Err(format!("no derived scalar {name}")),
+    };
+    let lookup =
+        |v: algebra::Var| extra.iter().find(|(n, _)| *n == v.name()).map(|x| x.1).or_else(|| b.get(v.name()).copied());
+    e.eval_f64(&lookup).map_err(|err| format!("{name}: {err}"))
+}
+
+/// A computed quantity with its eigenvalue cross-check where there is one.
+#[derive(Clone, Debug)]
+pub struct Computed {
+    /// The value.
+    pub value: f64,
+    /// Independent check lines.
+    pub checks: Vec<String>,
+}
+
+/// Computes the named quantity (`critical_speed`, `critical_frequency`, …) for `model` on bindings `b`.
+pub fn compute(symbolic: &Symbolic, model: &str, quantity: &str, b: &Bindings) -> Result<Computed, String> {
+    let p = |n: &str| format!("{model}.{n}");
+    let get = |n: &str| b.get(n).copied().ok_or_else(|| format!("{n} is not bound"));
+    let (v0, l) = (get("V0")?, get("l")?);
+    let plain = |value: f64| Ok(Computed { value, checks: vec![] });
+    match quantity {
+        "critical_speed" | "critical_speed_approx" => {
+            let exact = quantity == "critical_speed";
+            let vc_sq = eval(symbolic, &p(if exact { "vc_sq" } else { "v0_sq" }), b, &[])?;
+            if vc_sq <= 0.0 {
+                return Err("stable at all speeds (v_c² ≤ 0)".into());
+            }
+            let vc = vc_sq.sqrt();
+            let mut checks = vec![];
+            if exact {
+                let m = symbolic.model_for(model);
+                let crossing = critical_speed_from_eigenvalues(&undamped(&m.grouped), b, 0.02 * vc, 5.0 * vc)
+                    .map_err(|e| e.to_string())?;
+                match crossing {
+                    Some(c) => checks.push(format!(
+                        "eigenvalues of the state matrix: first crossing at v = {}, relative difference {}",
+                        crate::verdict::sig(c.parameter, 12),
+                        crate::verdict::sig(((c.parameter - vc) / vc).abs().max(1e-17), 2)
+                    )),
+                    None => return Err("the eigenvalue scan found no crossing near the Hurwitz root".into()),
+                }
+            }
+            Ok(Computed { value: vc * v0, checks })
+        }
+        "critical_frequency" => plain(eval(symbolic, &p("nuc_sq"), b, &[])?.sqrt() * v0 / (2.0 * PI * l)),
+        "max_damping_factor" => plain(eval(symbolic, &p("low_speed_damping_sq"), b, &[])?.sqrt()),
+        "phase_angle" => {
+            let nu = eval(symbolic, &p("nuc_sq"), b, &[])?.sqrt();
+            let w = eval(symbolic, &p("wc_sq"), b, &[])?.sqrt();
+            let re = eval(symbolic, &p("phi_ratio_re"), b, &[("nu", nu), ("w", w)])?;
+            let im = eval(symbolic, &p("phi_ratio_im"), b, &[("nu", nu), ("w", w)])?;
+            let theta = im.atan2(re).to_degrees();
+            let mut checks = vec![];
+            let m = symbolic.model_for(model);
+            if let Ok(Some(c)) = critical_speed_from_eigenvalues(&undamped(&m.grouped), b, 0.02 / w, 5.0 / w) {
+                // State vector (φ₁, φ₂, φ₁′, φ₂′): phase of φ₁ relative to φ₂.
+                let ratio = c.eigenvector[0] / c.eigenvector[1];
+                checks.push(format!(
+                    "eigenvector at the eigenvalue crossing: arg(φ₁/φ₂) = {}°",
+                    crate::verdict::sig(ratio.arg().to_degrees(), 8)
+                ));
+            }
+            Ok(Computed { value: theta, checks })
+        }
+        "kinematic_wavelength" => {
+            let nu_at_unit_speed = eval(symbolic, &p("kinematic_nu_sq"), b, &[("w", 1.0)])?.sqrt();
+            plain(2.0 * PI * l / nu_at_unit_speed)
+        }
+        "conicity" => plain(get("alpha")? * get("r0")? / l),
+        "lateral_natural_frequency" => {
+            plain(eval(symbolic, &p("lateral_natural_nu_sq"), b, &[])?.sqrt() * v0 / (2.0 * PI * l))
+        }
+        group => plain(get(group)?),
+    }
+}
+
+/// A slip: a documented way the printed number could have been produced.
+pub struct Slip {
+    /// What it is, for the diagnosis.
+    pub description: String,
+    /// The bindings it uses.
+    pub bindings: Bindings,
+    /// Whether to use the approximate formula instead of the exact one.
+    pub approximate: bool,
+}
+
+/// The documented family of slips tried on a discrepant number, in order:
+/// the paper's approximate formula for the exact one; a group scaled by a dropped
+/// factor (2, ½, l/r₀, r₀/l); a lost bar (ε̄̄₂ read as ε₂ or ε̄₂); the printed
+/// conicity λ = 0.40 used for α and ε̄₂, with ε rounded to three figures.
+pub fn slips(base: &Bindings, printed_conicity: Option<f64>) -> Vec<Slip> {
+    let mut out = vec![Slip {
+        description: "the approximate formula (eq. 14 or 42) for the exact critical speed".into(),
+        bindings: base.clone(),
+        approximate: true,
+    }];
+    let (l, r0) = (base.get("l").copied().unwrap_or(1.0), base.get("r0").copied().unwrap_or(1.0));
+    let factors = [
+        (2.0, "a factor 2 too many"),
+        (0.5, "a factor 2 dropped"),
+        (l / r0, "a factor l/r₀ too many"),
+        (r0 / l, "a factor l/r₀ dropped (α read as λ)"),
+    ];
+    for g in ["alpha", "mu", "mu_p", "j", "jbar", "gamma", "mubar", "eps1", "eps2", "eps2b", "eps2bb", "eps1s", "eps2s"]
+    {
+        let Some(&x) = base.get(g) else { continue };
+        for (f, why) in factors {
+            let mut b = base.clone();
+            b.insert(g.into(), x * f);
+            if g == "eps2" || g == "eps2b" {
+                let t = b["eps2"] + b["eps2b"];
+                b.insert("eps2bb".into(), t);
+            }
+            out.push(Slip { description: format!("{g} with {why}"), bindings: b, approximate: false });
+        }
+    }
+    for (from, to) in [("eps2bb", "eps2"), ("eps2bb", "eps2b"), ("eps1s", "eps1"), ("eps2s", "eps2")] {
+        if let (Some(_), Some(&y)) = (base.get(from), base.get(to)) {
+            let mut b = base.clone();
+            b.insert(from.into(), y);
+            out.push(Slip {
+                description: format!("a lost bar: {to} used for {from}"),
+                bindings: b,
+                approximate: false,
+            });
+        }
+    }
+    if let Some(lambda) = printed_conicity {
+        for round_eps in [false, true] {
+            let mut b = base.clone();
+            let (r, delta0) = (base.get("R").copied(), base.get("delta0").copied());
+            let (Some(r), Some(delta0), Some(&w), Some(&m), Some(&v0)) =
+                (r, delta0, base.get("W"), base.get("m"), base.get("V0"))
+            else {
+                continue;
+            };
+            let mut eps = lambda * l / (r * delta0);
+            if round_eps {
+                eps = round_sig(eps, 3);
+            }
+            b.insert("alpha".into(), lambda * l / r0);
+            b.insert("eps2b".into(), w * eps * l / (m * v0 * v0));
+            let t = b["eps2"] + b["eps2b"];
+            b.insert("eps2bb".into(), t);
+            let what =
+                if round_eps { ", and ε = λl/(Rδ₀) rounded to three figures" } else { ", and ε = λl/(Rδ₀)" };
+            out.push(Slip {
+                description: format!("the printed conicity λ = {lambda} for α = λl/r₀ and for ε̄₂{what}"),
+                bindings: b,
+                approximate: false,
+            });
+        }
+    }
+    out
+}
+
+/// `x` rounded to `n` significant figures.
+pub fn round_sig(x: f64, n: i32) -> f64 {
+    if x == 0.0 {
+        return 0.0;
+    }
+    let scale = 10f64.powi(n - 1 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}

@@ -1,0 +1,721 @@
+//! Critical-parameter search: every zero crossing of the spectral abscissa
+//! `g(p) = max_i Re λ_i(A(p))` of a one-parameter family on `[a, b]`.
+//!
+//! # Method
+//!
+//! 1. **Scan.** Sample `g` on a uniform grid of `N` intervals. Eigenvalue
+//!    branches `λ_b(p)` are followed from sample to sample by optimal
+//!    assignment against a secant prediction (not by sorting).
+//! 2. **Refine.** Walking left to right, an interval is bisected while it is
+//!    *suspicious*, up to a depth cap:
+//!    * local cubic interpolation of each branch's real part through the
+//!      four nearest samples, widened by its difference from the quadratic
+//!      through three of them (an error estimate), predicts a sign of `g`
+//!      inside the interval that the end samples do not show (a narrow
+//!      unstable window between two stable samples, a narrow stable window
+//!      between two unstable ones, or more than one crossing in a sign
+//!      change); or
+//!    * the branch matching into its right end is ambiguous (for some
+//!      branch another eigenvalue with a different real part is less than
+//!      twice as far from its prediction as its match) **and** the
+//!      interpolation test above fails for the alternative labelling with
+//!      the two branches swapped. Ambiguities that cannot change the
+//!      predicted sign of `g` (say, between two strongly damped real roots)
+//!      cost nothing.
+//! 3. **Solve.** Each interval whose end samples differ in sign of `g` is a
+//!    bracket; Brent's method (inverse quadratic interpolation safeguarded
+//!    by bisection) narrows it to `|Δp| ≤ rtol · max(|p|, 10⁻³ (b − a))`.
+//!
+//! No finite sampling can certify a continuous function: a window much
+//! narrower than the grid that leaves no trace in the sampled real parts is
+//! invisible to any scan. The scan therefore reports what it achieved in
+//! [`ScanResolution`], including intervals still suspicious at the depth
+//! cap.
+//!
+//! Convention: `g(p) ≥ 0` counts as unstable (not asymptotically stable).
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+
+use crate::eigen::{eigenvalue_order, eigenvalues_into, eigenvector, spectral_abscissa};
+use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
+use crate::interpolation::{BranchModel, Cubic, LocalStencil};
+use crate::tracking::{BranchMatcher, continuation_cost, predict};
+
+/// Settings for [`scan_stability`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScanOptions {
+    /// Number of equal intervals in the initial grid (at least 3; default 16).
+    pub initial_intervals: usize,
+    /// Maximum number of bisections of any initial interval (default 8, so
+    /// the finest spacing is `(b − a) / (16 · 2⁸)` by default).
+    pub max_refinement_depth: u32,
+    /// Relative accuracy of each crossing parameter (default `1e-12`).
+    pub parameter_rtol: f64,
+    /// Iteration budget of the root finder per crossing (default 200).
+    pub max_root_iterations: usize,
+}
+
+impl Default for ScanOptions {
+    fn default() -> Self {
+        Self { initial_intervals: 16, max_refinement_depth: 8, parameter_rtol: 1e-12, max_root_iterations: 200 }
+    }
+}
+
+/// Which way the spectral abscissa crosses zero as the parameter increases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CrossingDirection {
+    /// `max Re λ` goes from `< 0` to `≥ 0`: stability is lost.
+    Destabilising,
+    /// `max Re λ` goes from `≥ 0` to `< 0`: stability is regained.
+    Stabilising,
+}
+
+/// One zero crossing of the spectral abscissa.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Crossing {
+    /// Parameter value `p*` with `max Re λ(A(p*)) ≈ 0`.
+    pub parameter: f64,
+    /// Final root-finder bracket `[lo, hi]` containing the sign change;
+    /// its width is the accuracy achieved.
+    pub bracket: (f64, f64),
+    /// The eigenvalue with largest real part at `p*` (for a complex pair,
+    /// the member with `Im λ ≥ 0`).
+    pub eigenvalue: Complex64,
+    /// Crossing frequency `|Im λ|` (0 for a divergence-type real crossing).
+    pub frequency: f64,
+    /// Loss or gain of stability with increasing parameter.
+    pub direction: CrossingDirection,
+    /// Right eigenvector of `A(p*)` for `eigenvalue`, largest-modulus
+    /// component equal to 1 (see [`crate::mode_shape`]).
+    pub eigenvector: DVector<Complex64>,
+}
+
+/// How finely the scan looked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScanResolution {
+    /// Spacing of the initial grid, `(b − a) / N`.
+    pub initial_spacing: f64,
+    /// Narrowest sample interval after refinement.
+    pub finest_spacing: f64,
+    /// Widest sample interval after refinement: features of `g` narrower
+    /// than this may have been seen only through interpolation.
+    pub coarsest_spacing: f64,
+    /// Intervals still suspicious when the depth cap was reached (empty
+    /// when every refinement criterion was satisfied).
+    pub unresolved: Vec<(f64, f64)>,
+}
+
+/// Summary of a [`StabilityScan`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StabilityVerdict {
+    /// `max Re λ < 0` at the lower end and no crossing found.
+    StableOnInterval,
+    /// `max Re λ ≥ 0` already at the lower end.
+    UnstableAtLowerEnd,
+    /// Stable at the lower end; stability first lost at this parameter.
+    LosesStabilityAt(f64),
+}
+
+/// Result of [`scan_stability`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct StabilityScan {
+    /// Lower end `a` of the interval.
+    pub lower: f64,
+    /// Upper end `b` of the interval.
+    pub upper: f64,
+    /// Every crossing found, in increasing parameter order.
+    pub crossings: Vec<Crossing>,
+    /// `(p, max Re λ(A(p)))` at every scan sample (not the root-finder
+    /// iterates), in increasing `p`: handy for plotting and auditing.
+    pub abscissa_samples: Vec<(f64, f64)>,
+    /// What resolution the scan achieved.
+    pub resolution: ScanResolution,
+    /// Total number of evaluations of the family.
+    pub evaluations: usize,
+}
+
+impl StabilityScan {
+    /// `max Re λ` at the lower end `a`.
+    pub fn abscissa_at_lower(&self) -> f64 {
+        self.abscissa_samples[0].1
+    }
+
+    /// `max Re λ` at the upper end `b`.
+    pub fn abscissa_at_upper(&self) -> f64 {
+        self.abscissa_samples[self.abscissa_samples.len() - 1].1
+    }
+
+    /// Whether `max Re λ < 0` at the lower end.
+    pub fn stable_at_lower(&self) -> bool {
+        self.abscissa_at_lower() < 0.0
+    }
+
+    /// Classifies the interval (see [`StabilityVerdict`]).
+    pub fn verdict(&self) -> StabilityVerdict {
+        if !self.stable_at_lower() {
+            StabilityVerdict::UnstableAtLowerEnd
+        } else {
+            match self.critical() {
+                Some(c) => StabilityVerdict::LosesStabilityAt(c.parameter),
+                None => StabilityVerdict::StableOnInterval,
+            }
+        }
+    }
+
+    /// The first destabilising crossing, if the system is stable at the
+    /// lower end (the classical "critical speed").
+    pub fn critical(&self) -> Option<&Crossing> {
+        if !self.stable_at_lower() {
+            return None;
+        }
+        self.crossings.iter().find(|c| c.direction == CrossingDirection::Destabilising)
+    }
+}
+
+/// Finds every zero crossing of `max_i Re λ_i(A(p))` for `p ∈ [lower, upper]`
+/// (see the module documentation for the method and its guarantees).
+///
+/// "Stable throughout" and "unstable at the lower end" are results, read off
+/// [`StabilityScan::verdict`].
+///
+/// # Errors
+/// [`NumericError::NonFinite`] for NaN/∞ bounds or matrix entries;
+/// [`NumericError::InvalidInterval`] unless `lower < upper`;
+/// [`NumericError::InvalidArgument`] for bad options or an empty matrix;
+/// [`NumericError::DimensionMismatch`] if `A(p)` is not square or changes
+/// size; [`NumericError::RootFinderFailed`]; and anything `family` returns.
+pub fn scan_stability<F>(family: F, lower: f64, upper: f64, options: &ScanOptions) -> Result<StabilityScan>
+where
+    F: FnMut(f64) -> Result<DMatrix<f64>>,
+{
+    ensure_finite([lower].iter(), "interval lower bound")?;
+    ensure_finite([upper].iter(), "interval upper bound")?;
+    if lower >= upper {
+        return Err(NumericError::InvalidInterval { lower, upper });
+    }
+    let rtol = options.parameter_rtol;
+    if !(rtol.is_finite() && rtol > 0.0) {
+        return Err(NumericError::InvalidArgument {
+            what: "ScanOptions::parameter_rtol",
+            reason: "must be positive and finite",
+        });
+    }
+    let intervals = options.initial_intervals.max(3);
+
+    let mut scanner = Scanner {
+        evaluator: Evaluator::new(family),
+        matcher: BranchMatcher::default(),
+        predicted: Vec::new(),
+        samples: Vec::with_capacity(2 * intervals + 1),
+    };
+    scanner.initial_grid(lower, upper, intervals)?;
+    let (brackets, unresolved) = scanner.refine(options.max_refinement_depth)?;
+
+    let absolute_floor = 1e-3 * (upper - lower);
+    let mut crossings = Vec::with_capacity(brackets.len());
+    for bracket in brackets {
+        crossings.push(scanner.solve_crossing(bracket, rtol, absolute_floor, options.max_root_iterations)?);
+    }
+
+    let widths = scanner.samples.windows(2).map(|w| w[1].p - w[0].p);
+    let resolution = ScanResolution {
+        initial_spacing: (upper - lower) / intervals as f64,
+        finest_spacing: widths.clone().fold(f64::INFINITY, f64::min),
+        coarsest_spacing: widths.fold(0.0, f64::max),
+        unresolved,
+    };
+    Ok(StabilityScan {
+        lower,
+        upper,
+        crossings,
+        abscissa_samples: scanner.samples.iter().map(|s| (s.p, s.abscissa)).collect(),
+        resolution,
+        evaluations: scanner.evaluator.evaluations,
+    })
+}
+
+/// `g ≥ 0` is "not asymptotically stable".
+fn unstable(abscissa: f64) -> bool {
+    abscissa >= 0.0
+}
+
+/// Calls the family and validates what it returns. Remembers the last two
+/// root-finder evaluations (Brent returns one of its last two iterates) so
+/// that the crossing's eigenvector needs no extra evaluation.
+struct Evaluator<F> {
+    family: F,
+    order: Option<usize>,
+    evaluations: usize,
+    recent: [Option<(f64, DMatrix<f64>, Vec<Complex64>)>; 2],
+}
+
+impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Evaluator<F> {
+    fn new(family: F) -> Self {
+        Self { family, order: None, evaluations: 0, recent: [None, None] }
+    }
+
+    fn matrix(&mut self, p: f64) -> Result<DMatrix<f64>> {
+        self.evaluations += 1;
+        let a = (self.family)(p)?;
+        let n = a.nrows();
+        ensure_dimension("family matrix A(p) columns (must be square)", n, a.ncols())?;
+        if n == 0 {
+            return Err(NumericError::InvalidArgument { what: "family matrix A(p)", reason: "is empty" });
+        }
+        ensure_dimension("family matrix A(p) size", *self.order.get_or_insert(n), n)?;
+        ensure_finite(a.iter(), "family matrix A(p)")?;
+        Ok(a)
+    }
+
+    /// Unordered eigenvalues of `A(p)`.
+    fn spectrum(&mut self, p: f64) -> Result<Vec<Complex64>> {
+        let a = self.matrix(p)?;
+        let mut values = Vec::with_capacity(a.nrows());
+        eigenvalues_into(&a, &mut values)?;
+        Ok(values)
+    }
+
+    fn abscissa(&mut self, p: f64) -> Result<f64> {
+        let a = self.matrix(p)?;
+        // Reuse the older cache entry's buffer.
+        let mut values = self.recent[1].take().map(|(_, _, v)| v).unwrap_or_default();
+        eigenvalues_into(&a, &mut values)?;
+        let abscissa = spectral_abscissa(&values);
+        self.recent.swap(0, 1);
+        self.recent[0] = Some((p, a, values));
+        Ok(abscissa)
+    }
+
+    /// `A(p)` and its eigenvalues, reusing a recent [`Self::abscissa`]
+    /// evaluation at exactly `p`.
+    fn matrix_and_spectrum(&mut self, p: f64) -> Result<(DMatrix<f64>, Vec<Complex64>)> {
+        if let Some(slot) = self.recent.iter_mut().find(|entry| matches!(entry, Some((q, _, _)) if *q == p)) {
+            if let Some((_, a, values)) = slot.take() {
+                return Ok((a, values));
+            }
+        }
+        let a = self.matrix(p)?;
+        let mut values = Vec::with_capacity(a.nrows());
+        eigenvalues_into(&a, &mut values)?;
+        Ok((a, values))
+    }
+}
+
+struct Sample {
+    p: f64,
+    /// Eigenvalues in branch order: `values[b]` lies on branch `b`.
+    values: Vec<Complex64>,
+    abscissa: f64,
+    /// Bisection depth of the interval to the right of this sample.
+    depth: u32,
+    /// Branch pairs `(b, c)` whose labels the matching from the previous
+    /// sample into this one could have confused.
+    ambiguous_from_left: Vec<(usize, usize)>,
+}
+
+/// A sign change of `g` between samples `left` and `left + 1`.
+struct Bracket {
+    left: usize,
+}
+
+struct Scanner<F> {
+    evaluator: Evaluator<F>,
+    matcher: BranchMatcher,
+    predicted: Vec<Complex64>,
+    samples: Vec<Sample>,
+}
+
+/// Uniform sample count (per interval) for the rare checks that need a
+/// common point where several branch models are compared.
+const SHARED_PROBES: usize = 16;
+
+impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
+    fn initial_grid(&mut self, lower: f64, upper: f64, intervals: usize) -> Result<()> {
+        let spacing = (upper - lower) / intervals as f64;
+        for k in 0..=intervals {
+            let p = if k == intervals { upper } else { lower + k as f64 * spacing };
+            let mut values = self.evaluator.spectrum(p)?;
+            let ambiguous = match self.samples.len() {
+                0 => {
+                    values.sort_unstable_by(eigenvalue_order);
+                    Vec::new()
+                }
+                len => self.continue_branches(len - 1, p, &mut values),
+            };
+            let abscissa = spectral_abscissa(&values);
+            self.samples.push(Sample { p, values, abscissa, depth: 0, ambiguous_from_left: ambiguous });
+        }
+        Ok(())
+    }
+
+    /// Reorders `values` (eigenvalues at `p`) to continue the branches of
+    /// sample `last` (predicting from `last − 1` too when it exists) and
+    /// returns the branch pairs it could have confused.
+    fn continue_branches(&mut self, last: usize, p: f64, values: &mut [Complex64]) -> Vec<(usize, usize)> {
+        let before = last.checked_sub(1).map(|k| (self.samples[k].p, self.samples[k].values.as_slice()));
+        let anchor = &self.samples[last];
+        predict(before, anchor.p, &anchor.values, p, &mut self.predicted);
+        self.matcher.reorder(&anchor.values, &self.predicted, values);
+        ambiguous_pairs(&anchor.values, &self.predicted, values)
+    }
+
+    /// Walks the samples left to right, bisecting suspicious intervals, and
+    /// returns the sign-change brackets and the intervals left unresolved.
+    fn refine(&mut self, max_depth: u32) -> Result<(Vec<Bracket>, Vec<(f64, f64)>)> {
+        let mut brackets = Vec::new();
+        let mut unresolved = Vec::new();
+        let mut i = 0;
+        while i + 1 < self.samples.len() {
+            let (left, right) = (&self.samples[i], &self.samples[i + 1]);
+            let stencil = self.stencil(i);
+            let suspicious = self.interpolation_disagrees(i, &stencil, None)
+                || right.ambiguous_from_left.iter().any(|&pair| self.interpolation_disagrees(i, &stencil, Some(pair)));
+            let mid = 0.5 * (left.p + right.p);
+            let can_split = left.depth < max_depth && left.p < mid && mid < right.p;
+            if suspicious && can_split {
+                self.insert_midpoint(i, mid)?;
+                continue;
+            }
+            let (left, right) = (&self.samples[i], &self.samples[i + 1]);
+            if suspicious {
+                unresolved.push((left.p, right.p));
+            }
+            if unstable(left.abscissa) != unstable(right.abscissa) {
+                brackets.push(Bracket { left: i });
+            }
+            i += 1;
+        }
+        Ok((brackets, unresolved))
+    }
+
+    /// Evaluates at `mid` between samples `i` and `i + 1`, continues the
+    /// branches into it and re-continues them into sample `i + 1`; if that
+    /// changes the branch labels at `i + 1`, every later sample is relabelled
+    /// consistently.
+    fn insert_midpoint(&mut self, i: usize, mid: f64) -> Result<()> {
+        let mut values = self.evaluator.spectrum(mid)?;
+        let ambiguous = self.continue_branches(i, mid, &mut values);
+        let depth = self.samples[i].depth + 1;
+        let abscissa = spectral_abscissa(&values);
+        self.samples[i].depth = depth;
+        self.samples.insert(i + 1, Sample { p: mid, values, abscissa, depth, ambiguous_from_left: ambiguous });
+
+        let next = i + 2;
+        let p_next = self.samples[next].p;
+        let mut values = std::mem::take(&mut self.samples[next].values);
+        let ambiguous = self.continue_branches(i + 1, p_next, &mut values);
+        self.samples[next].values = values;
+        self.samples[next].ambiguous_from_left = ambiguous;
+        let permutation = self.matcher.last_permutation();
+        if permutation.iter().enumerate().any(|(b, &j)| b != j) {
+            let mut scratch = Vec::with_capacity(permutation.len());
+            for sample in &mut self.samples[next + 1..] {
+                scratch.clear();
+                scratch.extend(permutation.iter().map(|&j| sample.values[j]));
+                sample.values.copy_from_slice(&scratch);
+            }
+        }
+        Ok(())
+    }
+
+    /// Index of the first of the four samples nearest to interval `i`, and
+    /// the interpolation stencil they form.
+    fn stencil(&self, i: usize) -> (usize, LocalStencil) {
+        let start = i.saturating_sub(1).min(self.samples.len() - 4);
+        let nodes: [f64; 4] = std::array::from_fn(|k| self.samples[start + k].p);
+        (start, LocalStencil::new(nodes, self.samples[i].p, self.samples[i + 1].p))
+    }
+
+    /// Real parts of branch `b` at the four stencil samples. With
+    /// `swap = Some((x, y))`, branches `x` and `y` exchange labels from
+    /// sample `i + 1` on (the alternative reading of an ambiguous match).
+    fn branch_heights(&self, i: usize, start: usize, b: usize, swap: Option<(usize, usize)>) -> [f64; 4] {
+        std::array::from_fn(|node| {
+            let k = start + node;
+            let branch = match swap {
+                Some((x, y)) if k > i && b == x => y,
+                Some((x, y)) if k > i && b == y => x,
+                _ => b,
+            };
+            self.samples[k].values[branch].re
+        })
+    }
+
+    /// Whether the widened local models of the branch real parts (see the
+    /// `interpolation` module) predict a sign pattern of `g` inside interval
+    /// `i` that its end samples do not show.
+    fn interpolation_disagrees(&self, i: usize, stencil: &(usize, LocalStencil), swap: Option<(usize, usize)>) -> bool {
+        let (start, stencil) = stencil;
+        let branches = self.samples[i].values.len();
+        let model = |b: usize| stencil.model(&self.branch_heights(i, *start, b, swap));
+        let (g_left, g_right) = (self.samples[i].abscissa, self.samples[i + 1].abscissa);
+        match (unstable(g_left), unstable(g_right)) {
+            // Stable at both ends: does any branch's upper model reach zero?
+            (false, false) => (0..branches).any(|b| unstable(model(b).upper_max())),
+            // Unstable at both ends: is there a point where every branch's
+            // lower model is negative? Usually one branch stays clearly
+            // positive and settles it at once.
+            (true, true) => {
+                let models: Vec<BranchModel> = (0..branches).map(model).collect();
+                if models.iter().any(|m| unstable(m.lower_min())) {
+                    return false;
+                }
+                let candidates = shared_candidates(&models, |m| [m.reflected, m.quadratic]);
+                candidates.iter().any(|&u| models.iter().all(|m| !unstable(m.lower(u))))
+            }
+            // A sign change: does the central model cross zero more than once?
+            _ => {
+                let models: Vec<BranchModel> = (0..branches).map(model).collect();
+                let mut candidates = shared_candidates(&models, |m| [m.cubic, m.cubic]);
+                candidates.push(1.0);
+                let mut previous = unstable(g_left);
+                let mut changes = 0;
+                for u in candidates {
+                    let g = if u == 1.0 { g_right } else { models.iter().map(|m| m.cubic.eval(u)).fold(f64::NEG_INFINITY, f64::max) };
+                    if unstable(g) != previous {
+                        changes += 1;
+                        previous = unstable(g);
+                    }
+                }
+                changes > 1
+            }
+        }
+    }
+
+    /// Brent's method on `g` inside a bracket, then the crossing's
+    /// eigenvalue and eigenvector.
+    fn solve_crossing(&mut self, bracket: Bracket, rtol: f64, floor: f64, max_iterations: usize) -> Result<Crossing> {
+        let (left, right) = (&self.samples[bracket.left], &self.samples[bracket.left + 1]);
+        let (lo, g_lo, hi, g_hi) = (left.p, left.abscissa, right.p, right.abscissa);
+        let direction = if unstable(g_lo) { CrossingDirection::Stabilising } else { CrossingDirection::Destabilising };
+        let guess = self.interpolated_root(bracket.left);
+        let evaluator = &mut self.evaluator;
+        let (parameter, bracket) = brent(
+            |p| evaluator.abscissa(p),
+            (lo, g_lo),
+            (hi, g_hi),
+            guess,
+            |p| rtol * p.abs().max(floor),
+            max_iterations,
+        )?;
+        let (a, values) = self.evaluator.matrix_and_spectrum(parameter)?;
+        // The order puts the largest real part first and, of a pair, Im > 0.
+        let eigenvalue = values.iter().copied().min_by(eigenvalue_order).unwrap_or_default();
+        let eigenvector = eigenvector(&a, eigenvalue)?;
+        Ok(Crossing { parameter, bracket, eigenvalue, frequency: eigenvalue.im.abs(), direction, eigenvector })
+    }
+
+    /// A starting guess for the root in interval `i`: the zero of the cubic
+    /// interpolating the real part of the branch that is rightmost at the
+    /// interval's unstable end, if that cubic changes sign inside. Saves the
+    /// root finder its first, crude, secant steps.
+    fn interpolated_root(&self, i: usize) -> Option<f64> {
+        let (left, right) = (&self.samples[i], &self.samples[i + 1]);
+        let unstable_end = if unstable(left.abscissa) { left } else { right };
+        let branch = (0..unstable_end.values.len())
+            .max_by(|&x, &y| unstable_end.values[x].re.total_cmp(&unstable_end.values[y].re))?;
+        let (start, stencil) = self.stencil(i);
+        let cubic = stencil.cubic(&self.branch_heights(i, start, branch, None));
+        // Illinois (modified regula falsi) on the cubic over u ∈ [0, 1].
+        let (mut a, mut b) = (0.0, 1.0);
+        let (mut fa, mut fb) = (cubic.eval(a), cubic.eval(b));
+        if (fa < 0.0) == (fb < 0.0) {
+            return None;
+        }
+        let mut kept = 0i8;
+        for _ in 0..40 {
+            let x = (a * fb - b * fa) / (fb - fa);
+            let fx = cubic.eval(x);
+            if (fx < 0.0) == (fb < 0.0) {
+                b = x;
+                fb = fx;
+                if kept == -1 {
+                    fa *= 0.5;
+                }
+                kept = -1;
+            } else {
+                a = x;
+                fa = fx;
+                if kept == 1 {
+                    fb *= 0.5;
+                }
+                kept = 1;
+            }
+            if b - a <= 1e-10 {
+                break;
+            }
+        }
+        let u = 0.5 * (a + b);
+        let guess = left.p + u * (right.p - left.p);
+        (guess > left.p && guess < right.p).then_some(guess)
+    }
+}
+
+/// Branch pairs `(b, c)`, `b < c`, that matching `previous → matched`
+/// (made against `predicted`) could have confused: eigenvalue `matched[c]`
+/// has a different real part from `matched[b]` yet is less than twice as
+/// far from branch `b`'s continuation (in the sense of
+/// [`continuation_cost`]) as `matched[b]` is, or vice versa. Swapping
+/// candidates with equal real parts (a conjugate pair, a double root)
+/// cannot change any real-part history and is ignored.
+fn ambiguous_pairs(previous: &[Complex64], predicted: &[Complex64], matched: &[Complex64]) -> Vec<(usize, usize)> {
+    let mut pairs = Vec::new();
+    for (b, &mine) in matched.iter().enumerate() {
+        let (last, guess) = (previous[b], predicted[b]);
+        let cost = continuation_cost(last, guess, mine);
+        if cost == 0.0 {
+            continue;
+        }
+        for (c, &other) in matched.iter().enumerate() {
+            let scale = mine.re.abs() + mine.im.abs() + other.re.abs() + other.im.abs();
+            let same_real_part = (other.re - mine.re).abs() <= 1e-12 * scale;
+            // A distance ratio below 2 is a cost ratio below 4.
+            if c != b && !same_real_part && continuation_cost(last, guess, other) < 4.0 * cost {
+                let pair = (b.min(c), b.max(c));
+                if !pairs.contains(&pair) {
+                    pairs.push(pair);
+                }
+            }
+        }
+    }
+    pairs
+}
+
+/// Sorted evaluation points in `(0, 1)` shared by all branch models: a
+/// uniform grid plus the stationary points of the polynomials that `pick`
+/// selects from each model.
+fn shared_candidates(models: &[BranchModel], pick: impl Fn(&BranchModel) -> [Cubic; 2]) -> Vec<f64> {
+    let mut candidates: Vec<f64> = (1..SHARED_PROBES).map(|k| k as f64 / SHARED_PROBES as f64).collect();
+    for model in models {
+        for polynomial in pick(model) {
+            candidates.extend(polynomial.stationary_points());
+        }
+    }
+    candidates.sort_unstable_by(f64::total_cmp);
+    candidates
+}
+
+/// Brent's root finder (R. P. Brent, *Algorithms for Minimization without
+/// Derivatives*, 1973, ch. 4) on a sign-change bracket `(a, f(a))`,
+/// `(b, f(b))`, optionally starting from an interior `guess`. Stops when the
+/// bracket half-width is below `2ε|x| + tolerance(x)/2`; returns the best
+/// point and the final bracket.
+fn brent<G, T>(
+    mut f: G,
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+    guess: Option<f64>,
+    tolerance: T,
+    max_iterations: usize,
+) -> Result<(f64, (f64, f64))>
+where
+    G: FnMut(f64) -> Result<f64>,
+    T: Fn(f64) -> f64,
+{
+    let opposite = |x: f64, y: f64| (x < 0.0) != (y < 0.0);
+    let (mut c, mut fc) = (b, fb);
+    let (mut d, mut e) = (b - a, b - a);
+    let mut iterations = 0;
+    if let Some(x) = guess.filter(|&x| x > a.min(b) && x < a.max(b)) {
+        // Start from the guess: it becomes the iterate b, the end with the
+        // opposite sign the contrapoint c, and the other end the previous
+        // iterate a, so the first step can already interpolate on three points.
+        let fx = f(x)?;
+        iterations += 1;
+        let (same, other) = if opposite(fx, fa) { ((b, fb), (a, fa)) } else { ((a, fa), (b, fb)) };
+        (a, fa) = same;
+        (c, fc) = other;
+        (b, fb) = (x, fx);
+        d = b - a;
+        e = d;
+    }
+    for _ in iterations..max_iterations {
+        if !opposite(fb, fc) {
+            // Re-establish the bracket [b, c].
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            // Keep b as the best estimate.
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * tolerance(b);
+        let half = 0.5 * (c - b);
+        if half.abs() <= tol || fb == 0.0 {
+            return Ok((b, (b.min(c), b.max(c))));
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            // Try inverse quadratic interpolation (secant if only two points).
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * half * s;
+                q = 1.0 - s;
+            } else {
+                let qa = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * half * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            }
+            p = p.abs();
+            if 2.0 * p < (3.0 * half * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = half;
+                e = d;
+            }
+        } else {
+            d = half;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(half) };
+        fb = f(b)?;
+    }
+    Err(NumericError::RootFinderFailed { lower: b.min(c), upper: b.max(c), iterations: max_iterations })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn brent_finds_cubic_root_to_tolerance() {
+        let mut calls = 0;
+        let (root, (lo, hi)) = brent(
+            |x| {
+                calls += 1;
+                Ok(x * x * x - 2.0)
+            },
+            (0.0, -2.0),
+            (2.0, 6.0),
+            None,
+            |x| 1e-12 * x.abs(),
+            100,
+        )
+        .unwrap();
+        let exact = 2f64.cbrt();
+        assert!((root - exact).abs() <= 2e-12 * exact, "root {root}");
+        assert!(lo <= exact && exact <= hi);
+        assert!(calls < 20, "{calls} evaluations");
+    }
+
+    #[test]
+    fn brent_reports_exhausted_budget() {
+        let result = brent(|x| Ok(x.exp() - 2.0), (0.0, -1.0), (1.0, 1f64.exp() - 2.0), None, |_| 0.0, 2);
+        assert!(matches!(result, Err(NumericError::RootFinderFailed { iterations: 2, .. })));
+    }
+}
