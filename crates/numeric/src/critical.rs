@@ -472,7 +472,11 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
                 let mut previous = unstable(g_left);
                 let mut changes = 0;
                 for u in candidates {
-                    let g = if u == 1.0 { g_right } else { models.iter().map(|m| m.cubic.eval(u)).fold(f64::NEG_INFINITY, f64::max) };
+                    let g = if u == 1.0 {
+                        g_right
+                    } else {
+                        models.iter().map(|m| m.cubic.eval(u)).fold(f64::NEG_INFINITY, f64::max)
+                    };
                     if unstable(g) != previous {
                         changes += 1;
                         previous = unstable(g);

@@ -70,6 +70,7 @@ pub(crate) struct BranchModel {
 
 impl BranchModel {
     /// Upper model `P₃ + |P₃ − Q|` at `u`.
+    #[cfg(test)]
     pub(crate) fn upper(&self, u: f64) -> f64 {
         self.reflected.eval(u).max(self.quadratic.eval(u))
     }

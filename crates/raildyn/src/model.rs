@@ -421,12 +421,12 @@ fn nondimensionalise(physical: &Matrix<RatFunc>) -> Result<Matrix<RatFunc>, Mode
     let scales = [force_scale.clone(), &force_scale * &l];
     let column = [l.clone(), int(1)];
     let mut out = Matrix::zeros(2, 2);
-    for i in 0..2 {
-        for k in 0..2 {
-            let e = &physical.get(i, k).clone() * &column[k];
+    for (i, scale) in scales.iter().enumerate() {
+        for (k, column_scale) in column.iter().enumerate() {
+            let e = physical.get(i, k) * column_scale;
             let e = in_step("WS-NONDIM", e.substitute(var(names::P), &p_value))?;
             let e = in_step("WS-NONDIM", e.substitute(var("V"), &v_value))?;
-            let e = in_step("WS-NONDIM", e.checked_div(&scales[i]))?;
+            let e = in_step("WS-NONDIM", e.checked_div(scale))?;
             for x in [names::S, names::W_INV_SPEED] {
                 if e.denom_contains(var(x)) {
                     return Err(ModelError::Form(format!("entry ({i},{k}) is not polynomial in {x}: {e}")));
