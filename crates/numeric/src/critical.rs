@@ -8,13 +8,14 @@
 //!    assignment against a secant prediction (not by sorting).
 //! 2. **Refine.** Walking left to right, an interval is bisected while it is
 //!    *suspicious*, up to a depth cap:
-//!    * local cubic interpolation of each branch's real part through the
-//!      four nearest samples, widened by its difference from the quadratic
+//!    * the cubic `P₃` interpolating a branch's real part through the four
+//!      nearest samples, widened by `|P₃ − Q|` where `Q` is the quadratic
 //!      through three of them (an error estimate), predicts a sign of `g`
-//!      inside the interval that the end samples do not show (a narrow
-//!      unstable window between two stable samples, a narrow stable window
-//!      between two unstable ones, or more than one crossing in a sign
-//!      change); or
+//!      inside the interval that the end samples do not show: a narrow
+//!      unstable window between two stable samples (some branch's
+//!      `max (P₃ + |P₃ − Q|) ≥ 0`, maximum found exactly from stationary
+//!      points), a narrow stable window between two unstable ones, or more
+//!      than one crossing in a sign change; or
 //!    * the branch matching into its right end is ambiguous (for some
 //!      branch another eigenvalue with a different real part is less than
 //!      twice as far from its prediction as its match) **and** the
@@ -24,7 +25,8 @@
 //!      cost nothing.
 //! 3. **Solve.** Each interval whose end samples differ in sign of `g` is a
 //!    bracket; Brent's method (inverse quadratic interpolation safeguarded
-//!    by bisection) narrows it to `|Δp| ≤ rtol · max(|p|, 10⁻³ (b − a))`.
+//!    by bisection), started from the zero of the crossing branch's local
+//!    cubic, narrows it to `|Δp| ≤ rtol · max(|p|, 10⁻³ (b − a))`.
 //!
 //! No finite sampling can certify a continuous function: a window much
 //! narrower than the grid that leaves no trace in the sampled real parts is
@@ -45,10 +47,11 @@ use crate::tracking::{BranchMatcher, continuation_cost, predict};
 /// Settings for [`scan_stability`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScanOptions {
-    /// Number of equal intervals in the initial grid (at least 3; default 16).
+    /// Number of equal intervals in the initial grid (default 10; values
+    /// below 3 are raised to 3, the minimum for cubic interpolation).
     pub initial_intervals: usize,
     /// Maximum number of bisections of any initial interval (default 8, so
-    /// the finest spacing is `(b − a) / (16 · 2⁸)` by default).
+    /// the finest spacing is `(b − a) / (10 · 2⁸)` by default).
     pub max_refinement_depth: u32,
     /// Relative accuracy of each crossing parameter (default `1e-12`).
     pub parameter_rtol: f64,
@@ -58,7 +61,7 @@ pub struct ScanOptions {
 
 impl Default for ScanOptions {
     fn default() -> Self {
-        Self { initial_intervals: 16, max_refinement_depth: 8, parameter_rtol: 1e-12, max_root_iterations: 200 }
+        Self { initial_intervals: 10, max_refinement_depth: 8, parameter_rtol: 1e-12, max_root_iterations: 200 }
     }
 }
 
@@ -210,7 +213,7 @@ where
         samples: Vec::with_capacity(2 * intervals + 1),
     };
     scanner.initial_grid(lower, upper, intervals)?;
-    let (brackets, unresolved) = scanner.refine(options.max_refinement_depth)?;
+    let Refinement { brackets, unresolved } = scanner.refine(options.max_refinement_depth)?;
 
     let absolute_floor = 1e-3 * (upper - lower);
     let mut crossings = Vec::with_capacity(brackets.len());
@@ -247,8 +250,11 @@ struct Evaluator<F> {
     family: F,
     order: Option<usize>,
     evaluations: usize,
-    recent: [Option<(f64, DMatrix<f64>, Vec<Complex64>)>; 2],
+    recent: [Option<Evaluation>; 2],
 }
+
+/// `(p, A(p), unordered eigenvalues of A(p))`.
+type Evaluation = (f64, DMatrix<f64>, Vec<Complex64>);
 
 impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Evaluator<F> {
     fn new(family: F) -> Self {
@@ -290,10 +296,9 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Evaluator<F> {
     /// `A(p)` and its eigenvalues, reusing a recent [`Self::abscissa`]
     /// evaluation at exactly `p`.
     fn matrix_and_spectrum(&mut self, p: f64) -> Result<(DMatrix<f64>, Vec<Complex64>)> {
-        if let Some(slot) = self.recent.iter_mut().find(|entry| matches!(entry, Some((q, _, _)) if *q == p)) {
-            if let Some((_, a, values)) = slot.take() {
-                return Ok((a, values));
-            }
+        let cached = self.recent.iter_mut().find(|entry| matches!(entry, Some((q, _, _)) if *q == p));
+        if let Some((_, a, values)) = cached.and_then(Option::take) {
+            return Ok((a, values));
         }
         let a = self.matrix(p)?;
         let mut values = Vec::with_capacity(a.nrows());
@@ -312,6 +317,13 @@ struct Sample {
     /// Branch pairs `(b, c)` whose labels the matching from the previous
     /// sample into this one could have confused.
     ambiguous_from_left: Vec<(usize, usize)>,
+}
+
+/// Outcome of [`Scanner::refine`].
+struct Refinement {
+    brackets: Vec<Bracket>,
+    /// Intervals still suspicious at the depth cap.
+    unresolved: Vec<(f64, f64)>,
 }
 
 /// A sign change of `g` between samples `left` and `left + 1`.
@@ -362,7 +374,7 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
 
     /// Walks the samples left to right, bisecting suspicious intervals, and
     /// returns the sign-change brackets and the intervals left unresolved.
-    fn refine(&mut self, max_depth: u32) -> Result<(Vec<Bracket>, Vec<(f64, f64)>)> {
+    fn refine(&mut self, max_depth: u32) -> Result<Refinement> {
         let mut brackets = Vec::new();
         let mut unresolved = Vec::new();
         let mut i = 0;
@@ -386,7 +398,7 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
             }
             i += 1;
         }
-        Ok((brackets, unresolved))
+        Ok(Refinement { brackets, unresolved })
     }
 
     /// Evaluates at `mid` between samples `i` and `i + 1`, continues the

@@ -107,8 +107,9 @@ pub fn eigenpairs(a: &DMatrix<f64>) -> Result<Vec<EigenPair>> {
 /// Right eigenvector of `A` for a (computed) eigenvalue `λ`, by inverse
 /// iteration: factor `A − λI = LU` once with partial pivoting, replacing
 /// pivots below `ε‖A‖₁` by `ε‖A‖₁` (the matrix is singular up to rounding by
-/// construction), then solve `(A − λI) x_{k+1} = x_k` three times from
-/// `x₀ = (1, …, 1)`.
+/// construction), then solve `(A − λI) x_{k+1} = x_k` up to three times from
+/// `x₀ = (1, …, 1)`, keeping the iterate with the smallest residual
+/// `‖Ax − λx‖∞` (stopping early once it is below `4nε‖A‖₁`).
 ///
 /// The result is scaled so that its largest-modulus component is exactly
 /// `1` (the first one within a relative `10⁻⁹` of the maximum, so the choice
@@ -142,7 +143,21 @@ pub fn eigenvector(a: &DMatrix<f64>, eigenvalue: Complex64) -> Result<DVector<Co
     });
     lu.factor(f64::EPSILON * scale);
 
+    // The residual of an iterate is about ‖b‖/‖x‖ plus the pivot floor, so
+    // the step with the largest growth wins. From a start that already
+    // resembles the eigenvector the growth can be *smaller*; therefore keep
+    // the iterate with the smallest actual residual rather than the last.
+    let residual_of = |v: &DVector<Complex64>| -> f64 {
+        (0..n)
+            .map(|i| {
+                let av: Complex64 = (0..n).map(|j| v[j] * a[(i, j)]).sum();
+                (av - eigenvalue * v[i]).norm()
+            })
+            .fold(0.0, f64::max)
+    };
+    let good_enough = 4.0 * n as f64 * f64::EPSILON * scale;
     let mut x = vec![Complex64::new(1.0, 0.0); n];
+    let mut best: Option<(f64, DVector<Complex64>)> = None;
     for _ in 0..3 {
         lu.solve_in_place(&mut x);
         let largest = x.iter().map(|z| z.norm()).fold(0.0, f64::max);
@@ -150,16 +165,19 @@ pub fn eigenvector(a: &DMatrix<f64>, eigenvalue: Complex64) -> Result<DVector<Co
             return Err(NumericError::EigenSolverFailed { dimension: n });
         }
         x.iter_mut().for_each(|z| *z /= largest);
+        let mut v = DVector::from_column_slice(&x);
+        normalise_to_dominant(&mut v);
+        let residual = residual_of(&v);
+        if best.as_ref().is_none_or(|(r, _)| residual < *r) {
+            best = Some((residual, v));
+        }
+        if residual <= good_enough {
+            break;
+        }
     }
-    let mut v = DVector::from_vec(x);
-    normalise_to_dominant(&mut v);
-
-    let residual = (0..n)
-        .map(|i| {
-            let av: Complex64 = (0..n).map(|j| v[j] * a[(i, j)]).sum();
-            (av - eigenvalue * v[i]).norm()
-        })
-        .fold(0.0, f64::max);
+    let Some((residual, v)) = best else {
+        return Err(NumericError::EigenSolverFailed { dimension: n });
+    };
     if residual > f64::EPSILON.sqrt() * scale {
         return Err(NumericError::InvalidArgument {
             what: "eigenvalue",
@@ -199,8 +217,9 @@ impl ComplexLu {
     fn factor(&mut self, floor: f64) {
         let n = self.n;
         for k in 0..n {
-            let pivot_row =
-                (k..n).max_by(|&i, &j| self.lu[i * n + k].norm().total_cmp(&self.lu[j * n + k].norm())).unwrap_or(k);
+            let pivot_row = (k..n)
+                .max_by(|&i, &j| self.lu[i * n + k].norm_sqr().total_cmp(&self.lu[j * n + k].norm_sqr()))
+                .unwrap_or(k);
             self.pivots[k] = pivot_row;
             if pivot_row != k {
                 for j in 0..n {
@@ -227,19 +246,16 @@ impl ComplexLu {
         for k in 0..n {
             x.swap(k, self.pivots[k]);
         }
+        // Forward substitution with unit lower L, then back substitution with U.
         for i in 0..n {
-            let mut sum = x[i];
-            for j in 0..i {
-                sum -= self.lu[i * n + j] * x[j];
-            }
-            x[i] = sum;
+            let row = &self.lu[i * n..i * n + i];
+            let dot: Complex64 = row.iter().zip(&x[..i]).map(|(l, y)| l * y).sum();
+            x[i] -= dot;
         }
         for i in (0..n).rev() {
-            let mut sum = x[i];
-            for j in i + 1..n {
-                sum -= self.lu[i * n + j] * x[j];
-            }
-            x[i] = sum / self.lu[i * n + i];
+            let row = &self.lu[i * n + i + 1..(i + 1) * n];
+            let dot: Complex64 = row.iter().zip(&x[i + 1..]).map(|(u, y)| u * y).sum();
+            x[i] = (x[i] - dot) / self.lu[i * n + i];
         }
     }
 }

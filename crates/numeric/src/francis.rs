@@ -272,7 +272,7 @@ impl<const N: usize> SmallMatrix<N> {
         let diff = (self.at(l - 1, l - 1) - self.at(l, l)).abs();
         let (aa, bb) = (d.max(diff), d.min(diff));
         let s = aa + ab;
-        s != 0.0 && ba * (ab / s) <= (f64::MIN_POSITIVE * 1e16).max(f64::EPSILON * (bb * (aa / s)))
+        s == 0.0 || ba * (ab / s) <= (f64::MIN_POSITIVE * 1e16).max(f64::EPSILON * (bb * (aa / s)))
     }
 
     /// One implicit double-shift QR sweep on rows/columns `l..=nn`, with
@@ -397,50 +397,4 @@ fn safe_to_square(p: f64, q: f64, r: f64) -> bool {
 #[inline(always)]
 fn sign(a: f64, b: f64) -> f64 {
     if b >= 0.0 { a.abs() } else { -a.abs() }
-}
-#[cfg(test)]
-mod timing_scratch {
-    use super::*;
-    fn best(mut f: impl FnMut()) -> std::time::Duration {
-        let mut best = std::time::Duration::MAX;
-        for _ in 0..200 {
-            let t = std::time::Instant::now();
-            for _ in 0..2000 {
-                f();
-            }
-            best = best.min(t.elapsed() / 2000);
-        }
-        best
-    }
-    #[test]
-    fn timing() {
-        let m = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -0.7256, 16.7, -16.7, 0.0, -14.9, -0.18375, 0.0, -26.09375];
-        let mut out = [Complex64::new(0.0, 0.0); 8];
-        println!(
-            "full {:?}",
-            best(|| {
-                std::hint::black_box(small_eigenvalues(4, |i, j| std::hint::black_box(m[i * 4 + j]), &mut out));
-            })
-        );
-        println!(
-            "bal+hess {:?}",
-            best(|| {
-                let mut a = SmallMatrix::<4>::from_fn(|i, j| std::hint::black_box(m[i * 4 + j]));
-                a.balance();
-                a.reduce_to_hessenberg();
-                std::hint::black_box(&a.a);
-            })
-        );
-        let mut h = SmallMatrix::<4>::from_fn(|i, j| m[i * 4 + j]);
-        h.balance();
-        h.reduce_to_hessenberg();
-        println!(
-            "qr {:?}",
-            best(|| {
-                let mut a = SmallMatrix::<4> { a: std::hint::black_box(h.a) };
-                std::hint::black_box(a.hessenberg_qr(&mut out));
-            })
-        );
-        println!("{:?}", &out[..4]);
-    }
 }

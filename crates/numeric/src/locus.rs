@@ -32,9 +32,10 @@ impl RootLocus {
 /// optimal assignment against a secant prediction (see the `tracking`
 /// notes in the crate docs).
 ///
-/// Continuity is only as good as the sampling: where two branches pass
-/// within much less than one step of each other *and* curve sharply, no
-/// sampled method can tell which is which.
+/// Continuity is only as good as the sampling: where two branches come
+/// closer than one step moves them, a true crossing and an avoided crossing
+/// (a sharp turn) produce the same samples, and the secant prediction
+/// assumes they cross. Sweep more finely there to tell them apart.
 ///
 /// # Errors
 /// Whatever `family` returns; [`NumericError::InvalidArgument`] for a
