@@ -6,6 +6,10 @@
 //!   under `golden/`. Exit 0 when everything matches the golden state (a
 //!   discrepancy with the paper is a finding, not a failure); 1 on any drift,
 //!   stale report or check that failed to run. `--check` never writes.
+//! * `cargo xtask analyze FILE [--out DIR] [--json FILE] [--sweep PARAM=START:STOP:N]`
+//!   — the verified theory applied to a vehicle file: critical speed (Hurwitz and
+//!   eigenvalues), frequency, mode, kinematic wavelength, the paper's closed form and
+//!   its error, damping, sensitivities; a report folder with figures.
 
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
@@ -29,6 +33,142 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
+    /// Analyse a vehicle file (wheelset or bogie, SI or imperial).
+    Analyze {
+        /// The vehicle file.
+        file: PathBuf,
+        /// Report folder (default target/analysis/<file stem>/).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Write the results as JSON to FILE.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+        /// Repeat over one parameter: KEY=START:STOP:N (KEY a vehicle-file key).
+        #[arg(long, value_name = "PARAM=START:STOP:N")]
+        sweep: Option<String>,
+        /// Highest speed searched by the eigenvalue scan, in the file's speed unit.
+        #[arg(long, value_name = "SPEED")]
+        max_speed: Option<f64>,
+    },
+}
+
+struct Sweep {
+    key: String,
+    values: Vec<f64>,
+}
+
+fn parse_sweep(text: &str) -> Result<Sweep, String> {
+    let usage = "--sweep takes KEY=START:STOP:N, e.g. k_lateral=2000:20000:50";
+    let (key, range) = text.split_once('=').ok_or(usage)?;
+    let parts: Vec<&str> = range.split(':').collect();
+    let [start, stop, n] = parts.as_slice() else { return Err(usage.into()) };
+    let number = |s: &str, what: &str| -> Result<f64, String> {
+        let x: f64 = s.trim().parse().map_err(|_| format!("--sweep: {what} `{s}` is not a number"))?;
+        if x.is_finite() { Ok(x) } else { Err(format!("--sweep: {what} must be finite")) }
+    };
+    let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
+    let n: usize = n.trim().parse().map_err(|_| format!("--sweep: N `{n}` is not a whole number"))?;
+    if n < 2 {
+        return Err("--sweep: N must be at least 2".into());
+    }
+    if raildyn::vehicle::VehicleKey::from_name(key.trim()).is_none() {
+        return Err(format!("--sweep: `{key}` is not a vehicle-file key"));
+    }
+    let values = (0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect();
+    Ok(Sweep { key: key.trim().to_owned(), values })
+}
+
+fn write(path: &Path, contents: &str) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    std::fs::write(path, contents).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn analyze(
+    file: &Path,
+    out: Option<PathBuf>,
+    json: Option<PathBuf>,
+    sweep: Option<String>,
+    max_speed: Option<f64>,
+) -> Result<bool, String> {
+    use raildyn::vehicle::VehicleSpec;
+    if let Some(v) = max_speed
+        && !(v.is_finite() && v > 0.0)
+    {
+        return Err("--max-speed must be a positive, finite speed".into());
+    }
+    let sweep = sweep.as_deref().map(parse_sweep).transpose()?;
+    let spec = VehicleSpec::from_file(file).map_err(|e| e.to_string())?;
+    let analyzer = ledger::analysis::Analyzer::new(spec.model())?;
+    let a = analyzer.analyze(&spec, max_speed, true)?;
+    let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("vehicle").to_owned();
+    let dir = out.unwrap_or_else(|| workspace_root().join("target/analysis").join(&stem));
+    let speed_unit = if spec.units().name() == "si" { "m/s" } else { "ft/s" };
+    let show = |x: Option<f64>, d: usize| x.map_or("none".to_owned(), |v| ledger::sig(v, d));
+    println!("{} ({}, {} units)", file.display(), a.model, a.units);
+    println!("  critical speed (Hurwitz)      {} {speed_unit}", show(a.critical_speed, 8));
+    println!("  critical speed (eigenvalues)  {} {speed_unit}", show(a.critical_speed_eigen, 8));
+    println!("  critical frequency            {} Hz", show(a.critical_frequency_hz, 5));
+    println!(
+        "  closed form (eq. 14/42)       {} {speed_unit} (error {})",
+        show(a.approx_critical_speed, 6),
+        show(a.approx_relative_error, 2)
+    );
+    println!("  kinematic wavelength          {}", ledger::sig(a.kinematic_wavelength, 5));
+    println!("  maximum damping factor        {}", ledger::sig(a.max_damping_factor, 4));
+    if let Some(e) = &a.explanation {
+        println!("  {e}");
+    }
+    if let Some((k, s)) = a.sensitivities.iter().max_by(|x, y| x.1.abs().total_cmp(&y.1.abs())) {
+        println!("  most sensitive parameter      {k} (S = {})", ledger::sig(*s, 4));
+    }
+    write(&dir.join("report.md"), &ledger::analysis::report(&file.display().to_string(), &spec, &a))?;
+    let (real, locus) = analyzer.figures(&spec, &a)?;
+    write(&dir.join("real-parts.svg"), &real)?;
+    write(&dir.join("root-locus.svg"), &locus)?;
+    if let Some(sw) = sweep {
+        let mut rows = Vec::new();
+        let mut table =
+            format!("| {} | critical speed ({speed_unit}) | closed form ({speed_unit}) |\n|---|---|---|\n", sw.key);
+        for x in &sw.values {
+            let mut t: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("{e}"))?;
+            t.insert(sw.key.clone(), toml::Value::Float(*x));
+            let varied =
+                VehicleSpec::from_toml_str(&t.to_string(), &format!("{}={x}", sw.key)).map_err(|e| e.to_string())?;
+            let r = analyzer.analyze(&varied, max_speed, false)?;
+            table.push_str(&format!(
+                "| {} | {} | {} |\n",
+                ledger::sig(*x, 6),
+                show(r.critical_speed, 7),
+                show(r.approx_critical_speed, 7)
+            ));
+            rows.push((*x, r.critical_speed, r.approx_critical_speed));
+        }
+        write(&dir.join(format!("sweep-{}.md", sw.key)), &table)?;
+        let exact: Vec<(f64, f64)> =
+            rows.iter().map(|(x, v, _)| v.map_or(ledger::figures::Series::BREAK, |v| (*x, v))).collect();
+        let approx: Vec<(f64, f64)> =
+            rows.iter().map(|(x, _, v)| v.map_or(ledger::figures::Series::BREAK, |v| (*x, v))).collect();
+        let chart = ledger::figures::Chart::new(
+            format!("Critical speed against {}", sw.key),
+            sw.key.clone(),
+            format!("critical speed ({speed_unit})"),
+        )
+        .with_series(ledger::figures::Series::line("exact (Hurwitz)", exact))
+        .with_series(ledger::figures::Series::line("closed form (eq. 14/42)", approx));
+        write(
+            &dir.join(format!("sweep-{}.svg", sw.key)),
+            &ledger::figures::render_svg(&chart).map_err(|e| e.to_string())?,
+        )?;
+        println!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), dir.display());
+    }
+    if let Some(path) = json {
+        let j = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
+        write(&path, &(j + "\n"))?;
+    }
+    println!("  report: {}", dir.join("report.md").display());
+    Ok(true)
 }
 
 fn workspace_root() -> PathBuf {
@@ -125,6 +265,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Verify { check, json } => verify(check, json),
+        Command::Analyze { file, out, json, sweep, max_speed } => analyze(&file, out, json, sweep, max_speed),
     };
     match result {
         Ok(true) => ExitCode::SUCCESS,

@@ -5,6 +5,7 @@
 //! example parameter sets from `vehicles/`, checks every claim and returns a
 //! [`Verification`]; [`report`] turns it into the checked-in Markdown reports.
 
+pub mod analysis;
 pub mod check;
 pub mod claims;
 pub mod derived;

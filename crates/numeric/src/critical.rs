@@ -314,6 +314,9 @@ struct Sample {
     abscissa: f64,
     /// Bisection depth of the interval to the right of this sample.
     depth: u32,
+    /// Whether the interval to the right was still suspicious when the depth
+    /// cap stopped its refinement.
+    unresolved: bool,
     /// Branch pairs `(b, c)` whose labels the matching from the previous
     /// sample into this one could have confused.
     ambiguous_from_left: Vec<(usize, usize)>,
@@ -356,7 +359,14 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
                 len => self.continue_branches(len - 1, p, &mut values),
             };
             let abscissa = spectral_abscissa(&values);
-            self.samples.push(Sample { p, values, abscissa, depth: 0, ambiguous_from_left: ambiguous });
+            self.samples.push(Sample {
+                p,
+                values,
+                abscissa,
+                depth: 0,
+                unresolved: false,
+                ambiguous_from_left: ambiguous,
+            });
         }
         Ok(())
     }
@@ -374,9 +384,12 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
 
     /// Walks the samples left to right, bisecting suspicious intervals, and
     /// returns the sign-change brackets and the intervals left unresolved.
+    ///
+    /// Inserting a sample inside interval `i` changes the interpolation
+    /// stencil of interval `i − 1` (its right-most node moves closer), so the
+    /// walk steps back one interval after each insertion: when it finishes,
+    /// every interval has been judged with its final neighbours.
     fn refine(&mut self, max_depth: u32) -> Result<Refinement> {
-        let mut brackets = Vec::new();
-        let mut unresolved = Vec::new();
         let mut i = 0;
         while i + 1 < self.samples.len() {
             let (left, right) = (&self.samples[i], &self.samples[i + 1]);
@@ -387,18 +400,22 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
             let can_split = left.depth < max_depth && left.p < mid && mid < right.p;
             if suspicious && can_split {
                 self.insert_midpoint(i, mid)?;
+                i = i.saturating_sub(1);
                 continue;
             }
-            let (left, right) = (&self.samples[i], &self.samples[i + 1]);
-            if suspicious {
-                unresolved.push((left.p, right.p));
-            }
-            if unstable(left.abscissa) != unstable(right.abscissa) {
-                brackets.push(Bracket { left: i });
-            }
+            self.samples[i].unresolved = suspicious;
             i += 1;
         }
-        Ok(Refinement { brackets, unresolved })
+        let mut refinement = Refinement { brackets: Vec::new(), unresolved: Vec::new() };
+        for (i, pair) in self.samples.windows(2).enumerate() {
+            if pair[0].unresolved {
+                refinement.unresolved.push((pair[0].p, pair[1].p));
+            }
+            if unstable(pair[0].abscissa) != unstable(pair[1].abscissa) {
+                refinement.brackets.push(Bracket { left: i });
+            }
+        }
+        Ok(refinement)
     }
 
     /// Evaluates at `mid` between samples `i` and `i + 1`, continues the
@@ -411,7 +428,8 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
         let depth = self.samples[i].depth + 1;
         let abscissa = spectral_abscissa(&values);
         self.samples[i].depth = depth;
-        self.samples.insert(i + 1, Sample { p: mid, values, abscissa, depth, ambiguous_from_left: ambiguous });
+        let sample = Sample { p: mid, values, abscissa, depth, unresolved: false, ambiguous_from_left: ambiguous };
+        self.samples.insert(i + 1, sample);
 
         let next = i + 2;
         let p_next = self.samples[next].p;

@@ -9,12 +9,17 @@
 //!    matrices with widely different entry scales;
 //! 2. reduce to upper Hessenberg form by stabilised elementary similarity
 //!    transformations (Gaussian elimination with partial pivoting);
-//! 3. Francis implicit double-shift QR, deflating `1 × 1` and `2 × 2` blocks.
+//! 3. Francis implicit double-shift QR, deflating `1 × 1` and `2 × 2` blocks,
+//!    with two refinements from LAPACK's `dlahqr`: when the trailing `2 × 2`
+//!    block has real eigenvalues, the double shift uses the one nearer
+//!    `h(n, n)` twice (with EISPACK's pair of real shifts the iteration
+//!    wandered for ten sweeps on wheelset state matrices, until the
+//!    exceptional shift), and the conservative Ahues–Kressner deflation test.
 //!
 //! It exists because nalgebra's general Schur decomposition allocates and
-//! accumulates the orthogonal factor, which costs several times more than
-//! the eigenvalues alone for the 4 × 4 matrices we solve thousands of times.
-//! Results are checked against nalgebra in the tests.
+//! accumulates the orthogonal factor, which makes it about three times
+//! slower than this for the 4 × 4 matrices solved thousands of times per
+//! sweep. Results are checked against nalgebra in the tests.
 
 use num_complex::Complex64;
 
@@ -194,7 +199,7 @@ impl<const N: usize> SmallMatrix<N> {
                         s = norm;
                     }
                     let sub = self.at(l, l - 1).abs();
-                    if sub <= eps * s && self.negligible_by_ahues_tisseur(l, sub) {
+                    if sub <= eps * s && self.negligible_by_ahues_kressner(l, sub) {
                         *self.at_mut(l, l - 1) = 0.0;
                         break;
                     }
@@ -265,7 +270,7 @@ impl<const N: usize> SmallMatrix<N> {
     /// `|h(l,l−1) h(l−1,l)|` is negligible relative to
     /// `|h(l,l) (h(l−1,l−1) − h(l,l))|`, which protects the accuracy of small
     /// eigenvalues of graded matrices.
-    fn negligible_by_ahues_tisseur(&self, l: usize, sub: f64) -> bool {
+    fn negligible_by_ahues_kressner(&self, l: usize, sub: f64) -> bool {
         let sup = self.at(l - 1, l).abs();
         let (ab, ba) = (sub.max(sup), sub.min(sup));
         let d = self.at(l, l).abs();

@@ -28,8 +28,8 @@ use crate::error::{Result, ensure_dimension, ensure_finite};
 /// Hungarian (Kuhn–Munkres) algorithm with dual potentials, `O(n³)`.
 ///
 /// # Errors
-/// [`NumericError::DimensionMismatch`] if not square,
-/// [`NumericError::NonFinite`] on NaN/∞ costs.
+/// [`NumericError::DimensionMismatch`](crate::NumericError::DimensionMismatch) if not square,
+/// [`NumericError::NonFinite`](crate::NumericError::NonFinite) on NaN/∞ costs.
 pub fn optimal_assignment(cost: &DMatrix<f64>) -> Result<Vec<usize>> {
     let n = cost.nrows();
     ensure_dimension("cost matrix columns (must be square)", n, cost.ncols())?;

@@ -278,3 +278,44 @@ fn invalid_input_gives_typed_errors() {
     let not_square = |_: f64| Ok(DMatrix::zeros(2, 3));
     assert!(matches!(scan_stability(not_square, 0.0, 1.0, &options), Err(NumericError::DimensionMismatch { .. })));
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Two oscillators (ω = 1, 2) whose real parts are downward parabolas
+    /// `σ_k(p) = κ_k (h_k² − (p − m_k)²)`, unstable exactly on
+    /// `|p − m_k| < h_k`. Half-widths go down to 0.002, fifty times below the
+    /// default grid spacing. The crossings are the end points of the union
+    /// of the two windows, and the scan must find exactly those.
+    #[test]
+    fn every_window_edge_is_found(
+        m1 in 0.25f64..0.75, h1 in 0.002f64..0.2, k1 in 0.5f64..5.0,
+        m2 in 0.25f64..0.75, h2 in 0.002f64..0.2, k2 in 0.5f64..5.0,
+    ) {
+        let (lo1, hi1, lo2, hi2) = (m1 - h1, m1 + h1, m2 - h2, m2 + h2);
+        // Keep clear of windows that touch (a stable gap, or an overlap,
+        // thinner than the finest refinement spacing is out of scope).
+        proptest::prop_assume!((lo2 - hi1).abs() > 2e-3 && (lo1 - hi2).abs() > 2e-3);
+        let q = common::mixing_rotation();
+        let family = |p: f64| {
+            let sigma1 = k1 * (h1 * h1 - (p - m1).powi(2));
+            let sigma2 = k2 * (h2 * h2 - (p - m2).powi(2));
+            Ok(&q * common::oscillator_blocks(&[(sigma1, 1.0), (sigma2, 2.0)]) * q.transpose())
+        };
+        let mut expected = if hi1 < lo2 || hi2 < lo1 {
+            vec![lo1, hi1, lo2, hi2]
+        } else {
+            vec![lo1.min(lo2), hi1.max(hi2)]
+        };
+        expected.sort_by(f64::total_cmp);
+        let scan = scan_stability(family, 0.0, 1.0, &ScanOptions::default()).unwrap();
+        let found: Vec<f64> = scan.crossings.iter().map(|c| c.parameter).collect();
+        proptest::prop_assert_eq!(found.len(), expected.len(), "found {:?}, expected {:?}", found, expected);
+        for (k, (f, e)) in found.iter().zip(&expected).enumerate() {
+            proptest::prop_assert!((f - e).abs() < 1e-10, "crossing {} at {} instead of {}", k, f, e);
+            let direction = if k % 2 == 0 { CrossingDirection::Destabilising } else { CrossingDirection::Stabilising };
+            proptest::prop_assert_eq!(scan.crossings[k].direction, direction);
+        }
+        proptest::prop_assert!(scan.resolution.unresolved.is_empty());
+    }
+}
