@@ -64,11 +64,22 @@ enum Kind {
     PositiveCoefficients,
     /// Random coefficients of either sign (leading one positive).
     AnySign,
+    /// From stable roots except one real root or pair with `|Re| / |root|` in
+    /// `[10⁻⁵, 10⁻³]`, on either side of the imaginary axis.
+    NearAxis,
 }
 
-/// `[p₀, …, pₙ]` of `lead · Π (s − rᵢ)` for random roots; `unstable` moves one root
-/// (or conjugate pair) into the right half-plane.
-fn from_roots(rng: &mut Rng, degree: usize, unstable: bool) -> Vec<f64> {
+/// Which root of [`from_roots`] is moved, and where.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Moved {
+    Nothing,
+    IntoRightHalfPlane,
+    NextToImaginaryAxis,
+}
+
+/// `[p₀, …, pₙ]` of `lead · Π (s − rᵢ)` for random roots with negative real parts,
+/// one of which (a real root or a conjugate pair) may be moved.
+fn from_roots(rng: &mut Rng, degree: usize, moved: Moved) -> Vec<f64> {
     // Coefficients from the lowest power.
     let mut p = vec![rng.uniform(0.2, 5.0)];
     let multiply = |p: &[f64], factor: &[f64]| {
@@ -81,13 +92,19 @@ fn from_roots(rng: &mut Rng, degree: usize, unstable: bool) -> Vec<f64> {
         out
     };
     let mut remaining = degree;
-    let mut flipped = !unstable;
+    let mut pending = moved;
     while remaining > 0 {
         let scale = rng.log_uniform(0.3, 3.0);
         let mut re = -rng.uniform(0.02, 1.5) * scale;
-        if !flipped && (remaining <= 2 || rng.below(3) == 0) {
-            re = -re;
-            flipped = true;
+        if pending != Moved::Nothing && (remaining <= 2 || rng.below(3) == 0) {
+            re = match pending {
+                Moved::NextToImaginaryAxis => {
+                    let sign = if rng.below(2) == 0 { -1.0 } else { 1.0 };
+                    sign * rng.log_uniform(1e-5, 1e-3) * scale
+                }
+                _ => -re,
+            };
+            pending = Moved::Nothing;
         }
         if remaining >= 2 && rng.below(2) == 0 {
             let im = rng.uniform(0.05, 1.5) * scale;
@@ -104,17 +121,19 @@ fn from_roots(rng: &mut Rng, degree: usize, unstable: bool) -> Vec<f64> {
 
 fn random_polynomial(rng: &mut Rng, degree: usize) -> (Vec<f64>, Kind) {
     let kind = match rng.below(20) {
-        0..=6 => Kind::StableRoots,
-        7..=10 => Kind::PerturbedStable,
-        11..=14 => Kind::OneUnstable,
-        15..=17 => Kind::PositiveCoefficients,
-        _ => Kind::AnySign,
+        0..=5 => Kind::StableRoots,
+        6..=9 => Kind::PerturbedStable,
+        10..=13 => Kind::OneUnstable,
+        14..=16 => Kind::PositiveCoefficients,
+        17 => Kind::AnySign,
+        _ => Kind::NearAxis,
     };
     let p = match kind {
-        Kind::StableRoots => from_roots(rng, degree, false),
-        Kind::OneUnstable => from_roots(rng, degree, true),
+        Kind::StableRoots => from_roots(rng, degree, Moved::Nothing),
+        Kind::OneUnstable => from_roots(rng, degree, Moved::IntoRightHalfPlane),
+        Kind::NearAxis => from_roots(rng, degree, Moved::NextToImaginaryAxis),
         Kind::PerturbedStable => {
-            from_roots(rng, degree, false).into_iter().map(|c| c * (1.0 + rng.uniform(-0.3, 0.3))).collect()
+            from_roots(rng, degree, Moved::Nothing).into_iter().map(|c| c * (1.0 + rng.uniform(-0.3, 0.3))).collect()
         }
         Kind::PositiveCoefficients => (0..=degree).map(|_| rng.log_uniform(0.1, 10.0)).collect(),
         Kind::AnySign => (0..=degree)

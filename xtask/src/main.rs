@@ -177,7 +177,7 @@ fn workspace_root() -> PathBuf {
 
 /// The insta snapshot file body (header + contents), as insta writes it.
 fn snapshot_body(contents: &str) -> String {
-    format!("---\nsource: tests/golden.rs\nexpression: snapshot\n---\n{contents}")
+    format!("---\nsource: tests/golden.rs\n---\n{contents}")
 }
 
 /// The contents of an insta snapshot file (after its header).

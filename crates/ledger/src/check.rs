@@ -244,34 +244,53 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
     r.derived_text = Some(derived.to_string());
     r.derived_latex = Some(ctx.symbols.ratfunc(&derived));
     let relations = if claim.at_critical.is_empty() { vec![] } else { critical_relations(ctx, model_name)? };
-    let relations_physical: Vec<(Var, RatFunc)> =
-        relations.iter().map(|(x, e)| Ok((*x, physical(model, e)?))).collect::<Result<_, String>>()?;
-    let d_phys = assume(&physical(model, &assume(&derived, claim)?)?, claim)?;
-    let p_phys = assume(&physical(model, &assume(&printed, claim)?)?, claim)?;
-    let holds = |p: &RatFunc| -> Result<bool, String> {
+    let holds_in = |p: &RatFunc, d: &RatFunc, rels: &[(Var, RatFunc)]| -> Result<bool, String> {
         match claim.kind {
-            ClaimKind::Formula => equal(p, &d_phys, &relations_physical),
+            ClaimKind::Formula => equal(p, d, rels),
             ClaimKind::Equation => {
-                if !relations_physical.is_empty() {
-                    return Ok(reduce(p.numer(), &relations_physical)?.is_zero());
+                if !rels.is_empty() {
+                    return Ok(reduce(p.numer(), rels)?.is_zero());
                 }
-                let ratio = p.checked_div(&d_phys).map_err(|e| e.to_string())?;
+                let ratio = p.checked_div(d).map_err(|e| e.to_string())?;
                 Ok(simple_factor(&ratio, &ctx.symbols).is_some() || ratio == RatFunc::one())
             }
             _ => {
-                let ratio = p.checked_div(&d_phys).map_err(|e| e.to_string())?;
+                let ratio = p.checked_div(d).map_err(|e| e.to_string())?;
                 let positive = ratio.numer().has_positive_coefficients()
                     && ratio.denom_factors().iter().all(|(f, e)| f.has_positive_coefficients() || e % 2 == 0);
                 Ok(positive)
             }
         }
     };
+    // First in the group symbols (cheap); then, if that fails, in the physical quantities, where
+    // relations between groups (ε̄̄₂ = ε₂ + ε̄₂, μ̄ = μ + μ′β², …) and physical assumptions apply.
+    let (p_group, d_group) = (assume(&printed, claim)?, assume(&derived, claim)?);
+    let in_groups = holds_in(&p_group, &d_group, &relations)?;
+    let physical_forms = if in_groups || !claim.large.is_empty() {
+        None
+    } else {
+        let rels: Vec<(Var, RatFunc)> =
+            relations.iter().map(|(x, e)| Ok((*x, physical(model, e)?))).collect::<Result<_, String>>()?;
+        let d = assume(&physical(model, &d_group)?, claim)?;
+        let p = assume(&physical(model, &p_group)?, claim)?;
+        Some((p, d, rels))
+    };
+    let holds = |p: &RatFunc| -> Result<bool, String> {
+        match &physical_forms {
+            Some((_, d, rels)) => holds_in(&assume(&physical(model, &assume(p, claim)?)?, claim)?, d, rels),
+            None => holds_in(&assume(p, claim)?, &d_group, &relations),
+        }
+    };
+    let in_physical = match &physical_forms {
+        Some((p, d, rels)) => holds_in(p, d, rels)?,
+        None => false,
+    };
     let assumed = if claim.assume.is_empty() {
         String::new()
     } else {
         format!(" under {}", claim.assume.iter().map(|(k, v)| format!("{k} = {v}")).collect::<Vec<_>>().join(", "))
     };
-    if holds(&p_phys)? {
+    if in_groups || in_physical {
         r.verdict = Verdict::Identity;
         let what = match claim.kind {
             ClaimKind::Equation => "the printed equation has the derived zero set",
@@ -280,7 +299,8 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
         };
         let at =
             if relations.is_empty() { "" } else { ", modulo the critical-point relations ν² = ν_c², w² = w_c²" };
-        r.checks.push(format!("symbolic: {what}{at}{assumed} (compared in the physical quantities)"));
+        let space = if in_groups { "the non-dimensional groups" } else { "the physical quantities" };
+        r.checks.push(format!("symbolic: {what}{at}{assumed} (compared in {space})"));
     } else if !claim.large.is_empty() {
         let large: Vec<Var> = claim.large.iter().map(|n| var(n)).collect();
         let ratio = printed.checked_div(&derived).map_err(|e| e.to_string())?;
@@ -306,8 +326,10 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
     } else {
         r.verdict = Verdict::Discrepancy;
         let mut found = Vec::new();
-        if claim.kind == ClaimKind::Formula {
-            let ratio = p_phys.checked_div(&d_phys).map_err(|e| e.to_string())?;
+        if claim.kind == ClaimKind::Formula
+            && let Some((p_phys, d_phys, _)) = &physical_forms
+        {
+            let ratio = p_phys.checked_div(d_phys).map_err(|e| e.to_string())?;
             if let Some(f) = simple_factor(&ratio, &ctx.symbols) {
                 found.push(format!("printed = derived × ${f}$ (a factor too many or dropped)"));
             }
@@ -318,7 +340,7 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
             }
             let edited =
                 printed.substitute(var(from), &RatFunc::from_poly(Poly::symbol(to))).map_err(|e| e.to_string())?;
-            if holds(&assume(&physical(model, &assume(&edited, claim)?)?, claim)?)? {
+            if holds(&edited)? {
                 found.push(format!("holds with {why} — hypothesis"));
             }
         }
@@ -331,8 +353,12 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
         r.checks.push(format!("symbolic: printed ≠ derived{assumed}"));
     }
     // Numerically at the example (raw data).
-    let d_num = evaluate_at_example(ctx, claim, model_name, &d_phys);
-    let p_num = evaluate_at_example(ctx, claim, model_name, &p_phys);
+    let (p_eval, d_eval) = match &physical_forms {
+        Some((p, d, _)) => (p, d),
+        None => (&p_group, &d_group),
+    };
+    let d_num = evaluate_at_example(ctx, claim, model_name, d_eval);
+    let p_num = evaluate_at_example(ctx, claim, model_name, p_eval);
     if claim.kind == ClaimKind::Formula {
         r.computed_raw = d_num;
         r.computed_intermediates = p_num;

@@ -141,7 +141,9 @@ impl Verification {
     pub fn verdict_snapshot(&self) -> String {
         let mut out = String::new();
         for r in &self.results {
-            let num = |x: Option<f64>| x.map_or("-".to_owned(), |v| sig(v, 6));
+            // Rounding noise must not reach the snapshot: tiny values print as bounds.
+            let num =
+                |x: Option<f64>| x.map_or("-".to_owned(), |v| if v.abs() < 1e-9 { "≈0".to_owned() } else { sig(v, 6) });
             out.push_str(&format!(
                 "{} | {} | printed {} | raw {} | intermediates {} | rel {} | {}\n",
                 r.id,
@@ -149,7 +151,7 @@ impl Verification {
                 r.printed,
                 num(r.computed_raw),
                 num(r.computed_intermediates),
-                r.rel_error.map_or("-".to_owned(), |v| sig(v.max(1e-16), 2)),
+                r.rel_error.map_or("-".to_owned(), |v| if v < 1e-12 { "<1e-12".to_owned() } else { sig(v, 2) }),
                 r.diagnosis.as_deref().unwrap_or("")
             ));
         }

@@ -127,6 +127,10 @@ pub struct StabilityScan {
     pub lower: f64,
     /// Upper end `b` of the interval.
     pub upper: f64,
+    /// `max Re λ` at the lower end `a`.
+    pub abscissa_at_lower: f64,
+    /// `max Re λ` at the upper end `b`.
+    pub abscissa_at_upper: f64,
     /// Every crossing found, in increasing parameter order.
     pub crossings: Vec<Crossing>,
     /// `(p, max Re λ(A(p)))` at every scan sample (not the root-finder
@@ -139,19 +143,9 @@ pub struct StabilityScan {
 }
 
 impl StabilityScan {
-    /// `max Re λ` at the lower end `a`.
-    pub fn abscissa_at_lower(&self) -> f64 {
-        self.abscissa_samples[0].1
-    }
-
-    /// `max Re λ` at the upper end `b`.
-    pub fn abscissa_at_upper(&self) -> f64 {
-        self.abscissa_samples[self.abscissa_samples.len() - 1].1
-    }
-
     /// Whether `max Re λ < 0` at the lower end.
     pub fn stable_at_lower(&self) -> bool {
-        self.abscissa_at_lower() < 0.0
+        self.abscissa_at_lower < 0.0
     }
 
     /// Classifies the interval (see [`StabilityVerdict`]).
@@ -210,7 +204,7 @@ where
         evaluator: Evaluator::new(family),
         matcher: BranchMatcher::default(),
         predicted: Vec::new(),
-        samples: Vec::with_capacity(2 * intervals + 1),
+        samples: Vec::with_capacity(intervals.min(1024) + 1),
     };
     scanner.initial_grid(lower, upper, intervals)?;
     let Refinement { brackets, unresolved } = scanner.refine(options.max_refinement_depth)?;
@@ -228,11 +222,14 @@ where
         coarsest_spacing: widths.fold(0.0, f64::max),
         unresolved,
     };
+    let samples = &scanner.samples;
     Ok(StabilityScan {
         lower,
         upper,
+        abscissa_at_lower: samples.first().map_or(f64::NAN, |s| s.abscissa),
+        abscissa_at_upper: samples.last().map_or(f64::NAN, |s| s.abscissa),
         crossings,
-        abscissa_samples: scanner.samples.iter().map(|s| (s.p, s.abscissa)).collect(),
+        abscissa_samples: samples.iter().map(|s| (s.p, s.abscissa)).collect(),
         resolution,
         evaluations: scanner.evaluator.evaluations,
     })
@@ -340,10 +337,6 @@ struct Scanner<F> {
     predicted: Vec<Complex64>,
     samples: Vec<Sample>,
 }
-
-/// Uniform sample count (per interval) for the rare checks that need a
-/// common point where several branch models are compared.
-const SHARED_PROBES: usize = 16;
 
 impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
     fn initial_grid(&mut self, lower: f64, upper: f64, intervals: usize) -> Result<()> {
@@ -485,31 +478,35 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
             (false, false) => (0..branches).any(|b| unstable(model(b).upper_max())),
             // Unstable at both ends: is there a point where every branch's
             // lower model is negative? Usually one branch stays clearly
-            // positive and settles it at once.
+            // positive and settles it at once. Otherwise: the envelope
+            // max_b lower_b can only change sign at a root of one of the
+            // pieces 2P₃ − Q, Q of some branch, so testing one point between
+            // each pair of consecutive roots is exact.
             (true, true) => {
                 let models: Vec<BranchModel> = (0..branches).map(model).collect();
                 if models.iter().any(|m| unstable(m.lower_min())) {
                     return false;
                 }
-                let candidates = shared_candidates(&models, |m| [m.reflected, m.quadratic]);
-                candidates.iter().any(|&u| models.iter().all(|m| !unstable(m.lower(u))))
+                let roots = all_roots(models.iter().flat_map(|m| [m.reflected, m.quadratic]));
+                let envelope = |u: f64| models.iter().map(|m| m.lower(u)).fold(f64::NEG_INFINITY, f64::max);
+                segment_midpoints(&roots).any(|u| !unstable(envelope(u)))
             }
-            // A sign change: does the central model cross zero more than once?
+            // A sign change: does the central model max_b P₃ cross zero more
+            // than once? It can only change sign at a root of some branch's
+            // P₃, so its sign between consecutive roots is constant.
             _ => {
                 let models: Vec<BranchModel> = (0..branches).map(model).collect();
-                let mut candidates = shared_candidates(&models, |m| [m.cubic, m.cubic]);
-                candidates.push(1.0);
-                let mut previous = unstable(g_left);
+                let roots = all_roots(models.iter().map(|m| m.cubic));
+                let centre = |u: f64| models.iter().map(|m| m.cubic.eval(u)).fold(f64::NEG_INFINITY, f64::max);
+                let signs = std::iter::once(unstable(g_left))
+                    .chain(segment_midpoints(&roots).map(|u| unstable(centre(u))))
+                    .chain(std::iter::once(unstable(g_right)));
                 let mut changes = 0;
-                for u in candidates {
-                    let g = if u == 1.0 {
-                        g_right
-                    } else {
-                        models.iter().map(|m| m.cubic.eval(u)).fold(f64::NEG_INFINITY, f64::max)
-                    };
-                    if unstable(g) != previous {
+                let mut previous = unstable(g_left);
+                for sign in signs {
+                    if sign != previous {
                         changes += 1;
-                        previous = unstable(g);
+                        previous = sign;
                     }
                 }
                 changes > 1
@@ -616,18 +613,19 @@ fn ambiguous_pairs(previous: &[Complex64], predicted: &[Complex64], matched: &[C
     pairs
 }
 
-/// Sorted evaluation points in `(0, 1)` shared by all branch models: a
-/// uniform grid plus the stationary points of the polynomials that `pick`
-/// selects from each model.
-fn shared_candidates(models: &[BranchModel], pick: impl Fn(&BranchModel) -> [Cubic; 2]) -> Vec<f64> {
-    let mut candidates: Vec<f64> = (1..SHARED_PROBES).map(|k| k as f64 / SHARED_PROBES as f64).collect();
-    for model in models {
-        for polynomial in pick(model) {
-            candidates.extend(polynomial.stationary_points());
-        }
-    }
-    candidates.sort_unstable_by(f64::total_cmp);
-    candidates
+/// All roots in `(0, 1)` of the given polynomials, sorted.
+fn all_roots(polynomials: impl Iterator<Item = Cubic>) -> Vec<f64> {
+    let mut roots: Vec<f64> = polynomials.flat_map(|p| p.roots_in_unit()).collect();
+    roots.sort_unstable_by(f64::total_cmp);
+    roots
+}
+
+/// The midpoints of the segments into which sorted `roots` cut `[0, 1]`.
+fn segment_midpoints(roots: &[f64]) -> impl Iterator<Item = f64> + '_ {
+    let inner = roots.windows(2).map(|w| 0.5 * (w[0] + w[1]));
+    let first = 0.5 * roots.first().copied().unwrap_or(1.0);
+    let last = roots.last().map(|r| 0.5 * (r + 1.0));
+    std::iter::once(first).chain(inner).chain(last)
 }
 
 /// Brent's root finder (R. P. Brent, *Algorithms for Minimization without

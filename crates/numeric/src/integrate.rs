@@ -34,9 +34,18 @@ impl Trajectory {
 }
 
 /// Right-hand side `x ↦ A x` of a linear time-invariant system, for use
-/// with [`rk4`] and [`dopri5`].
+/// with [`rk4`] and [`dopri5`]. If `A` does not fit the state (`A` not
+/// `n × n` for a state of length `n`) the integrators report
+/// [`NumericError::DimensionMismatch`] instead of panicking.
 pub fn linear(a: &DMatrix<f64>) -> impl Fn(f64, &DVector<f64>) -> DVector<f64> + '_ {
-    move |_, x| a * x
+    move |_, x| {
+        if a.ncols() == x.len() {
+            a * x
+        } else {
+            // An empty derivative fails the integrator's length check.
+            DVector::zeros(0)
+        }
+    }
 }
 
 /// Evaluates `f`, checking the result's length and finiteness.
@@ -80,8 +89,10 @@ where
     let n = x0.len();
     let h = (t_end - t0) / steps as f64;
     let mut evaluations = 0;
-    let mut times = Vec::with_capacity(steps + 1);
-    let mut states = Vec::with_capacity(steps + 1);
+    // Bounded pre-allocation: an absurd step count must not abort up front.
+    let capacity = steps.min(1 << 16) + 1;
+    let mut times = Vec::with_capacity(capacity);
+    let mut states = Vec::with_capacity(capacity);
     times.push(t0);
     states.push(x0.clone());
     let mut x = x0.clone();

@@ -48,6 +48,40 @@ impl Cubic {
         roots.into_iter().filter(|u| *u > 0.0 && *u < 1.0)
     }
 
+    /// Real roots in `(0, 1)`, increasing: every sign change, plus any
+    /// stationary point where the value is exactly zero (a touch). The
+    /// stationary points split the interval into monotone pieces; each piece
+    /// with a sign change holds exactly one root, found by bisection to full
+    /// precision.
+    pub(crate) fn roots_in_unit(&self) -> Vec<f64> {
+        let mut breaks: Vec<f64> = self.stationary_points().collect();
+        breaks.sort_unstable_by(f64::total_cmp);
+        breaks.insert(0, 0.0);
+        breaks.push(1.0);
+        let mut roots = Vec::new();
+        for piece in breaks.windows(2) {
+            let (mut a, mut b) = (piece[0], piece[1]);
+            let (fa, fb) = (self.eval(a), self.eval(b));
+            if fb == 0.0 && b < 1.0 {
+                roots.push(b);
+            }
+            if fa == 0.0 || fb == 0.0 || (fa < 0.0) == (fb < 0.0) {
+                continue;
+            }
+            // 60 halvings take any sub-interval of [0, 1] below 1e-18.
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if (self.eval(m) < 0.0) == (fa < 0.0) {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            roots.push(0.5 * (a + b));
+        }
+        roots
+    }
+
     /// `(min, max)` over `u ∈ [0, 1]`.
     pub(crate) fn range_on_unit(&self) -> (f64, f64) {
         let ends = (self.eval(0.0), self.eval(1.0));
@@ -201,6 +235,21 @@ mod tests {
         let model = stencil.model(&nodes.map(cubic));
         let at_node = (0.3 - left) / (right - left);
         assert!((model.upper(at_node) - model.lower(at_node)).abs() < 1e-13);
+    }
+
+    #[test]
+    fn roots_in_unit_interval() {
+        // (u − 0.1)(u − 0.5)(u − 0.9) = u³ − 1.5u² + 0.59u − 0.045.
+        let roots = Cubic([-0.045, 0.59, -1.5, 1.0]).roots_in_unit();
+        assert_eq!(roots.len(), 3);
+        for (root, expected) in roots.iter().zip([0.1, 0.5, 0.9]) {
+            assert!((root - expected).abs() < 1e-15, "{roots:?}");
+        }
+        // A double root (a touch) is reported once; a root outside (0, 1)
+        // does not count.
+        assert_eq!(Cubic([0.25, -1.0, 1.0, 0.0]).roots_in_unit(), vec![0.5]);
+        assert_eq!(Cubic([-2.0, 1.0, 0.0, 0.0]).roots_in_unit(), Vec::<f64>::new());
+        assert_eq!(Cubic([-0.5, 1.0, 0.0, 0.0]).roots_in_unit(), vec![0.5]);
     }
 
     #[test]

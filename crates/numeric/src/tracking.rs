@@ -175,6 +175,10 @@ impl BranchMatcher {
         let n = values.len();
         debug_assert_eq!(predicted.len(), n);
         debug_assert_eq!(last.len(), n);
+        if n == 0 {
+            self.assignment.clear();
+            return;
+        }
         // Cap costs so that the sum over n entries cannot overflow.
         let cap = f64::MAX / (4.0 * n.max(1) as f64);
         self.cost.clear();

@@ -93,7 +93,7 @@ fn wheelset_critical_speed_matches_routh_hurwitz() {
     assert!((crossing.parameter - v_critical).abs() <= 1e-12 * v_critical, "{} vs {v_critical}", crossing.parameter);
     assert_eq!(crossing.direction, CrossingDirection::Destabilising);
     assert_abs_diff_eq!(crossing.frequency, omega, epsilon = 1e-9);
-    assert!(scan.stable_at_lower() && scan.abscissa_at_upper() > 0.0);
+    assert!(scan.stable_at_lower() && scan.abscissa_at_upper > 0.0);
     assert_eq!(scan.critical().map(|c| c.parameter), Some(crossing.parameter));
     assert!(scan.resolution.unresolved.is_empty());
     assert!(scan.evaluations < 40, "{} evaluations", scan.evaluations);
@@ -187,7 +187,7 @@ fn stable_on_the_whole_interval_is_a_result() {
     assert!(scan.crossings.is_empty());
     assert!(scan.abscissa_samples.iter().all(|&(_, g)| g < 0.0));
     // Analytically max Re λ = −(1 − p)/2 here.
-    assert_abs_diff_eq!(scan.abscissa_at_upper(), -0.05, epsilon = 1e-12);
+    assert_abs_diff_eq!(scan.abscissa_at_upper, -0.05, epsilon = 1e-12);
     assert!(scan.resolution.unresolved.is_empty());
 }
 

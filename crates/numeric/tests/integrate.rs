@@ -141,3 +141,13 @@ fn invalid_integration_requests_are_typed_errors() {
     let result = rk4(blow_up, 0.0, &DVector::from_element(1, 1.0), 2.0, 10);
     assert_eq!(result, Err(NumericError::NonFinite { what: "derivative f(t, x)" }));
 }
+
+#[test]
+fn mismatched_linear_system_is_an_error_not_a_panic() {
+    let a = DMatrix::<f64>::identity(3, 3);
+    assert!(matches!(rk4(linear(&a), 0.0, &x0(), 1.0, 10), Err(NumericError::DimensionMismatch { .. })));
+    assert!(matches!(
+        dopri5(linear(&a), 0.0, &x0(), 1.0, &Dopri5Options::default()),
+        Err(NumericError::DimensionMismatch { .. })
+    ));
+}

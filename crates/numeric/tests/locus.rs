@@ -103,6 +103,7 @@ fn damping_factor_definition() {
 #[test]
 fn invalid_sweeps_give_typed_errors() {
     assert!(root_locus(near_crossing, &[]).unwrap().branches.is_empty());
+    assert!(root_locus(|_| Ok(DMatrix::zeros(0, 0)), &[0.0, 1.0]).unwrap().branches.is_empty());
     assert!(matches!(root_locus(near_crossing, &[0.0, 0.5, 0.4]), Err(NumericError::InvalidArgument { .. })));
     assert!(matches!(root_locus(near_crossing, &[0.0, 0.0]), Err(NumericError::InvalidArgument { .. })));
     assert!(matches!(root_locus(near_crossing, &[0.0, f64::NAN]), Err(NumericError::NonFinite { .. })));

@@ -1,0 +1,44 @@
+//! Speed targets of the analysis and the verification (issue 6 and 5):
+//! one vehicle, warm, under 50 ms; a 1,000-point sweep under 1 s; the whole verification well under 1 s.
+
+use criterion::{Criterion, criterion_main};
+use ledger::analysis::Analyzer;
+use raildyn::vehicle::VehicleSpec;
+use std::path::Path;
+fn root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn bench(c: &mut Criterion) {
+    let spec = VehicleSpec::from_file(root().join("vehicles/wickens-wheelset.toml")).expect("paper wheelset");
+    let analyzer = Analyzer::new(spec.model()).expect("derives");
+    c.bench_function("analysis of the paper's wheelset (warm, with sensitivities)", |b| {
+        b.iter(|| analyzer.analyze(&spec, None, true).expect("analysis"))
+    });
+    let specs: Vec<VehicleSpec> = (0..1000)
+        .map(|i| {
+            let mut t: toml::Table = spec.to_toml_string().parse().expect("toml");
+            t.insert("k_lateral".into(), toml::Value::Float(2000.0 + 20.0 * i as f64));
+            VehicleSpec::from_toml_str(&t.to_string(), "sweep").expect("valid")
+        })
+        .collect();
+    c.bench_function("1,000-point sweep of k_lateral (no sensitivities)", |b| {
+        b.iter(|| {
+            specs.iter().filter_map(|s| analyzer.analyze(s, None, false).expect("analysis").critical_speed).sum::<f64>()
+        })
+    });
+    c.bench_function("cargo xtask verify: every claim (warm)", |b| {
+        b.iter(|| ledger::run(&ledger::Inputs::under(root())).expect("verification"))
+    });
+}
+
+/// Private so that the function `criterion_group!` generates needs no docs.
+mod group {
+    use std::time::Duration;
+    criterion::criterion_group! {
+        name = benches;
+        config = criterion::Criterion::default().sample_size(10).warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
+        targets = super::bench
+    }
+}
+criterion_main!(group::benches);
