@@ -178,6 +178,7 @@ impl Symbolic {
         for (n, e) in groups {
             self.put(&n, e);
         }
+        self.fill_energies()?;
         let w = var(names::W_INV_SPEED);
         for (prefix, model_is_wheelset) in [("wheelset", true), ("bogie", false)] {
             let (model, cp) = if model_is_wheelset {
@@ -264,6 +265,50 @@ impl Symbolic {
                 self.put(&format!("{prefix}.lateral_natural_nu_sq"), nat);
             }
         }
+        Ok(())
+    }
+
+    /// Kinetic and potential energy and the creep dissipation function of the wheelset in
+    /// non-dimensional form: the physical `T`, `V` (suspension plus the potential of the
+    /// gravitational stiffness) and `F = ½ Σ (fγ² + f′γ′²) V` with `q₁ = lφ₁`, `q₂ = φ₂`,
+    /// `d/dt = (V₀/l) d/dτ`, `V = V₀/w`, energies divided by `mV₀²` and `F` by `mV₀³/l`.
+    fn fill_energies(&mut self) -> Result<(), ModelError> {
+        let m = &self.wheelset;
+        let result = |name: &str| {
+            m.derivation.result(name).cloned().ok_or_else(|| ModelError::Form(format!("no step result {name}")))
+        };
+        let (t, v_susp, stiffness) = (result("T")?, result("V_suspension")?, result("gravitational stiffness")?);
+        let sym = |n: &str| rf(&Poly::symbol(n));
+        let half = RatFunc::constant(Rational::new(1, 2).unwrap_or(Rational::ONE));
+        let (l, v0, mass) = (sym("l"), sym("V0"), sym("m"));
+        let w_speed = v0.checked_div(&sym("w")).map_err(|e| err("energies", e))?;
+        let substitutions = [
+            ("q1", &l * &sym("phi1")),
+            ("q2", sym("phi2")),
+            ("q1d", &v0 * &sym("phi1d")),
+            ("q2d", (&v0 * &sym("phi2d")).checked_div(&l).map_err(|e| err("energies", e))?),
+            ("V", w_speed),
+        ];
+        let nondim = |e: &RatFunc, scale: &RatFunc| -> Result<RatFunc, ModelError> {
+            let mut e = e.clone();
+            for (name, value) in &substitutions {
+                e = e.substitute(var(name), value).map_err(|x| err("energies", x))?;
+            }
+            e.checked_div(scale).map_err(|x| err("energies", x))
+        };
+        let energy_scale = &mass * &(&v0 * &v0);
+        let power_scale = (&energy_scale * &v0).checked_div(&l).map_err(|e| err("energies", e))?;
+        let potential = &v_susp + &(&half * &(&stiffness * &(&sym("q1") * &sym("q1"))));
+        let mut dissipation_rate = RatFunc::zero();
+        for wheel in ["A", "B"] {
+            let (g, gp) = (result(&format!("gamma_{wheel}"))?, result(&format!("gamma_p_{wheel}"))?);
+            let term = &(&sym("f") * &(&g * &g)) + &(&sym("f_p") * &(&gp * &gp));
+            dissipation_rate = &dissipation_rate + &(&term * &sym("V"));
+        }
+        let dissipation_function = &half * &dissipation_rate;
+        self.put("energy.T", nondim(&t, &energy_scale)?);
+        self.put("energy.V", nondim(&potential, &energy_scale)?);
+        self.put("energy.F", nondim(&dissipation_function, &power_scale)?);
         Ok(())
     }
 

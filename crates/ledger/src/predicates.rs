@@ -44,6 +44,81 @@ fn homogeneous_of_degree_zero(ctx: &Context, name: &str, vars: &[&str]) -> Resul
     Ok(scaled == *e)
 }
 
+/// One cycle of the critical mode at the exact critical speed, integrated in the time domain.
+struct Cycle {
+    nu: f64,
+    v: f64,
+    a1: f64,
+    a2: f64,
+    sin_theta: f64,
+    /// 2∫F dτ over one cycle, F the creep dissipation function of eq. (26) with the derived creepages.
+    dissipation: f64,
+    /// ∫(Pv + MΩ) dτ over one cycle, P and M of eq. (23).
+    traction: f64,
+    /// Relative change of T + V over the integration.
+    energy_drift: f64,
+    cycles: usize,
+}
+
+fn critical_cycle(ctx: &Context, b: &Bindings) -> Result<Cycle, String> {
+    let m = &ctx.symbolic.wheelset;
+    let g0 = raildyn::stability::undamped(&m.grouped);
+    let vc = compute(&ctx.symbolic, "wheelset", "critical_speed", b)?.value / b["V0"];
+    let a = raildyn::stability::state_matrix(&g0, b, 1.0 / vc).map_err(|e| e.to_string())?;
+    let pairs = numeric::eigenpairs(&a).map_err(|e| e.to_string())?;
+    let critical = pairs
+        .iter()
+        .filter(|p| p.value.im > 0.0)
+        .min_by(|x, y| x.value.re.abs().total_cmp(&y.value.re.abs()))
+        .ok_or("no oscillatory eigenvalue at the critical speed")?;
+    let nu = critical.value.im;
+    // Real motion Re(x e^{iντ}): φ₂ = a₂ sin ντ after a phase shift; amplitudes from the eigenvector.
+    let (phi1, phi2) = (critical.vector[0], critical.vector[1]);
+    let (a1, a2) = (phi1.norm(), phi2.norm());
+    let sin_theta = (phi1 / phi2).arg().sin();
+    let (alpha, mu, mu_p, j, e1, e2) = (b["alpha"], b["mu"], b["mu_p"], b["j"], b["eps1"], b["eps2bb"]);
+    let rhs = |_t: f64, x: &numeric::DVector<f64>| {
+        let q = numeric::DVector::from_column_slice(&x.as_slice()[..4]);
+        let dq = &a * &q;
+        let (p1, p2, d1, d2) = (x[0], x[1], x[2], x[3]);
+        let gamma = -(alpha * p1 + d2 / vc);
+        let gamma_p = d1 / vc - p2;
+        let dissipation = mu * vc * gamma * gamma + mu_p * vc * gamma_p * gamma_p;
+        let traction_force = -mu_p * p2 * (d1 / vc - p2);
+        let torque_power = vc * mu * alpha * p1 * (alpha * p1 + d2 / vc);
+        let mut out = numeric::DVector::zeros(6);
+        out.as_mut_slice()[..4].copy_from_slice(dq.as_slice());
+        out[4] = dissipation;
+        out[5] = traction_force * vc + torque_power;
+        out
+    };
+    let x0: Vec<f64> = critical.vector.iter().take(4).map(|z| z.re).chain([0.0, 0.0]).collect();
+    let x0 = numeric::DVector::from_vec(x0);
+    let cycles = 4;
+    let period = 2.0 * std::f64::consts::PI / nu;
+    let options = numeric::Dopri5Options { rtol: 1e-11, atol: 1e-14, ..Default::default() };
+    let trajectory = numeric::dopri5(rhs, 0.0, &x0, cycles as f64 * period, &options).map_err(|e| e.to_string())?;
+    let (_, end) = trajectory.last().ok_or("empty trajectory")?;
+    let energy =
+        |x: &numeric::DVector<f64>| 0.5 * (x[2] * x[2] + j * x[3] * x[3] + e2 * x[0] * x[0] + e1 * x[1] * x[1]);
+    let energy_drift = (energy(end) - energy(&x0)) / energy(&x0);
+    Ok(Cycle {
+        nu,
+        v: vc,
+        a1,
+        a2,
+        sin_theta,
+        dissipation: end[4] / cycles as f64,
+        traction: end[5] / cycles as f64,
+        energy_drift,
+        cycles,
+    })
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
+
 /// Decides a qualitative claim; fills the verdict and the check lines.
 pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimResult, String> {
     let (ws, bg) = (&ctx.wheelset, &ctx.bogie);
@@ -154,10 +229,80 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
             r.computed_raw = Some(ratio);
             (1.9..2.0).contains(&ratio)
         }
+        "energy.cycle_balance" => {
+            let c = critical_cycle(ctx, &ws.raw)?;
+            lines.push(format!(
+                "Dormand–Prince (rtol 1e-11) over {} cycles of the critical mode at v_c = {}: 2∫F = {}, ∫(Pv + MΩ) = {} per cycle, \
+                 relative difference {}; T + V changes by {}",
+                c.cycles,
+                sig(c.v, 10),
+                sig(c.dissipation, 10),
+                sig(c.traction, 10),
+                sig(relative(c.dissipation, c.traction), 2),
+                sig(c.energy_drift, 2)
+            ));
+            r.computed_raw = Some(c.dissipation);
+            r.computed_intermediates = Some(c.traction);
+            r.rel_error = Some(relative(c.dissipation, c.traction));
+            relative(c.dissipation, c.traction) < 1e-6 && c.energy_drift.abs() < 1e-6
+        }
+        "energy.eq30" | "energy.eq31" => {
+            let c = critical_cycle(ctx, &ws.raw)?;
+            let (mu, mu_p, alpha, pi) = (ws.raw["mu"], ws.raw["mu_p"], ws.raw["alpha"], std::f64::consts::PI);
+            let (nu, v, a1, a2, st) = (c.nu, c.v, c.a1, c.a2, c.sin_theta);
+            let (printed, integrated, name) = if claim.predicate == "energy.eq30" {
+                let p = mu * v * pi / nu
+                    * (a2 * a2 * nu * nu / (v * v) + alpha * alpha * a1 * a1 + 2.0 * alpha * a1 * a2 * nu * st / v)
+                    + mu_p * v * pi / nu * (a1 * a1 * nu * nu / (v * v) + a2 * a2 + 2.0 * a1 * a2 * nu * st / v);
+                (p, c.dissipation, "2∫F")
+            } else {
+                let p = mu * alpha * a1 * v * pi / nu * (alpha * a1 + a2 * nu * st / v)
+                    + mu_p * pi * a2 * v / nu * (a1 * nu * st / v + a2);
+                (p, c.traction, "v∫P + Ω∫M")
+            };
+            lines.push(format!(
+                "printed closed form with a₁ = {}, a₂ = {}, sin θ = {}: {}; time integration: {name} = {} per cycle",
+                sig(a1, 8),
+                sig(a2, 8),
+                sig(st, 8),
+                sig(printed, 10),
+                sig(integrated, 10)
+            ));
+            r.computed_raw = Some(integrated);
+            r.computed_intermediates = Some(printed);
+            r.rel_error = Some(relative(printed, integrated));
+            relative(printed, integrated) < 1e-6
+        }
+        "energy.eq33" => {
+            let c = critical_cycle(ctx, &ws.raw)?;
+            let b = &ws.raw;
+            let (mu, mu_p, alpha, j, e1, e2) = (b["mu"], b["mu_p"], b["alpha"], b["j"], b["eps1"], b["eps2bb"]);
+            let v0 = compute(&ctx.symbolic, "wheelset", "critical_speed_approx", b)?.value / b["V0"];
+            let separation = ((e1 - j * e2) / (mu_p * j + mu)).powi(2) * (mu * alpha + mu_p) * c.a1 * c.a1;
+            let as_printed = std::f64::consts::PI * c.v / (alpha * v0).sqrt() * separation;
+            let as_derived = std::f64::consts::PI * c.v / (alpha.sqrt() * v0) * separation;
+            lines.push(format!(
+                "time integration 2∫F = {} per cycle; printed √(αv₀) reading {}, √α·v₀ reading {}",
+                sig(c.dissipation, 8),
+                sig(as_printed, 8),
+                sig(as_derived, 8)
+            ));
+            r.computed_raw = Some(c.dissipation);
+            r.computed_intermediates = Some(as_printed);
+            r.rel_error = Some(relative(as_printed, c.dissipation));
+            if relative(as_printed, c.dissipation) >= 1e-6 && relative(as_derived, c.dissipation) < 1e-6 {
+                r.diagnosis = Some(format!(
+                    "as printed, π v_c/√(α v₀) is off by {}; with π v_c/(√α v₀) it agrees to {} — hypothesis: the bracket of the square root (α only) was lost",
+                    sig(relative(as_printed, c.dissipation), 2),
+                    sig(relative(as_derived, c.dissipation).max(1e-16), 2)
+                ));
+            }
+            relative(as_printed, c.dissipation) < 1e-6
+        }
         other => return Err(format!("{}: unknown predicate {other}", claim.id)),
     };
     r.verdict = if holds { Verdict::Confirmed } else { Verdict::Discrepancy };
-    if !holds {
+    if !holds && r.diagnosis.is_none() {
         r.diagnosis = Some("the computation contradicts the statement".into());
     }
     r.checks = lines;
