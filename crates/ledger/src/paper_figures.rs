@@ -32,7 +32,7 @@ pub fn fig4(ctx: &Context) -> Result<String, String> {
     };
     let locus = numeric::root_locus(family, &speeds).map_err(|e| e.to_string())?;
     let mut chart = Chart::new(
-        "Fig. 4 — oscillatory root of the wheelset as speed rises (v = 0.01 … 1.5)",
+        "Fig. 4 — wheelset: oscillatory root as v rises 0.01 → 1.5",
         "real part η (non-dimensional)",
         "imaginary part ν (non-dimensional)",
     )
@@ -68,13 +68,13 @@ pub fn fig6(ctx: &Context) -> Result<String, String> {
     }
     let example = vc_ft_s(ctx, b).ok_or("no critical speed")?;
     let chart = Chart::new(
-        "Fig. 6 — critical speed of the wheelset against creep coefficient μ = μ′",
-        "μ = μ′",
+        "Fig. 6 — wheelset: critical speed against μ = μ′",
+        "μ = μ′ (log scale); above μ ≈ 3 the two curves coincide",
         "critical speed (ft/s)",
     )
     .with_x_scale(Scale::Log10)
-    .with_series(Series::line("exact (Hurwitz Δ₃ = 0)", exact))
     .with_series(Series::line("approximate, eq. (14)", approx))
+    .with_series(Series::line("exact (Hurwitz Δ₃ = 0)", exact))
     .with_marker(Marker::new("paper's example", b["mu"], example));
     render_svg(&chart).map_err(|e| e.to_string())
 }
@@ -92,14 +92,10 @@ pub fn fig7(ctx: &Context) -> Result<String, String> {
             .map_err(|_| numeric::NumericError::InvalidArgument { what: "mu", reason: "state matrix" })
     };
     let locus = numeric::root_locus(family, &creep).map_err(|e| e.to_string())?;
-    let mut chart = Chart::new(
-        "Fig. 7 — root locus of the wheelset as μ = μ′ goes from 0.01 to 1000 (v = 0.5)",
-        "real part",
-        "imaginary part",
-    )
-    .with_zero_lines(true)
-    .with_x_range(-3.0, 0.5)
-    .with_y_range(-1.5, 1.5);
+    let mut chart = Chart::new("Fig. 7 — wheelset root locus, μ = μ′ from 0.01 to 1000", "real part", "imaginary part")
+        .with_zero_lines(true)
+        .with_x_range(-3.0, 0.5)
+        .with_y_range(-1.5, 1.5);
     for (k, branch) in locus.branches.iter().enumerate() {
         let points: Vec<(f64, f64)> = branch.iter().map(|(_, z)| (z.re.max(-3.0), z.im)).collect();
         chart = chart.with_series(Series::line(format!("root {}", k + 1), points));
@@ -132,8 +128,8 @@ pub fn fig8(ctx: &Context) -> Result<String, String> {
     }
     let example = vc_ft_s(ctx, raw).ok_or("no critical speed")?;
     let chart = Chart::new(
-        "Fig. 8 — critical speed of the wheelset against R′/R (R′ = 0.690 ft)",
-        "R′/R",
+        "Fig. 8 — wheelset: critical speed against R′/R",
+        "R′/R (R′ fixed, tread radius R varied)",
         "critical speed (ft/s)",
     )
     .with_series(Series::line("exact critical speed", exact))

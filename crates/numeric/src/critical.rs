@@ -483,9 +483,13 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
             // pieces 2P₃ − Q, Q of some branch, so testing one point between
             // each pair of consecutive roots is exact.
             (true, true) => {
-                let models: Vec<BranchModel> = (0..branches).map(model).collect();
-                if models.iter().any(|m| unstable(m.lower_min())) {
-                    return false;
+                let mut models = Vec::with_capacity(branches);
+                for b in 0..branches {
+                    let m = model(b);
+                    if unstable(m.lower_min()) {
+                        return false;
+                    }
+                    models.push(m);
                 }
                 let roots = all_roots(models.iter().flat_map(|m| [m.reflected, m.quadratic]));
                 let envelope = |u: f64| models.iter().map(|m| m.lower(u)).fold(f64::NEG_INFINITY, f64::max);

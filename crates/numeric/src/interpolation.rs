@@ -51,8 +51,8 @@ impl Cubic {
     /// Real roots in `(0, 1)`, increasing: every sign change, plus any
     /// stationary point where the value is exactly zero (a touch). The
     /// stationary points split the interval into monotone pieces; each piece
-    /// with a sign change holds exactly one root, found by bisection to full
-    /// precision.
+    /// with a sign change holds exactly one root, found by bisection to
+    /// `10⁻¹⁵`.
     pub(crate) fn roots_in_unit(&self) -> Vec<f64> {
         let mut breaks: Vec<f64> = self.stationary_points().collect();
         breaks.sort_unstable_by(f64::total_cmp);
@@ -68,8 +68,8 @@ impl Cubic {
             if fa == 0.0 || fb == 0.0 || (fa < 0.0) == (fb < 0.0) {
                 continue;
             }
-            // 60 halvings take any sub-interval of [0, 1] below 1e-18.
-            for _ in 0..60 {
+            // 50 halvings locate the root to 1e-15 of the scan interval.
+            for _ in 0..50 {
                 let m = 0.5 * (a + b);
                 if (self.eval(m) < 0.0) == (fa < 0.0) {
                     a = m;
@@ -249,7 +249,8 @@ mod tests {
         // does not count.
         assert_eq!(Cubic([0.25, -1.0, 1.0, 0.0]).roots_in_unit(), vec![0.5]);
         assert_eq!(Cubic([-2.0, 1.0, 0.0, 0.0]).roots_in_unit(), Vec::<f64>::new());
-        assert_eq!(Cubic([-0.5, 1.0, 0.0, 0.0]).roots_in_unit(), vec![0.5]);
+        let linear = Cubic([-0.5, 1.0, 0.0, 0.0]).roots_in_unit();
+        assert!(linear.len() == 1 && (linear[0] - 0.5).abs() < 1e-15, "{linear:?}");
     }
 
     #[test]

@@ -30,6 +30,28 @@
 //! continuing branch `b` with `μ` is `min(|μ − secant prediction_b|²,
 //! |μ − last_b|²)`, so branches stay continuous where real parts cross,
 //! through near-collisions, and across strongly curved stretches.
+//!
+//! # Example
+//!
+//! `q'' + (1 − p) q' + q = 0` loses stability at `p = 1`, oscillating at
+//! frequency 1:
+//!
+//! ```
+//! use numeric::{DMatrix, ScanOptions, SecondOrderSystem, StabilityVerdict, scan_stability};
+//!
+//! let family = |p: f64| {
+//!     SecondOrderSystem {
+//!         mass: DMatrix::from_element(1, 1, 1.0),
+//!         damping: DMatrix::from_element(1, 1, 1.0 - p),
+//!         stiffness: DMatrix::from_element(1, 1, 1.0),
+//!     }
+//!     .state_matrix()
+//! };
+//! let scan = scan_stability(family, 0.0, 2.0, &ScanOptions::default())?;
+//! assert!(matches!(scan.verdict(), StabilityVerdict::LosesStabilityAt(p) if (p - 1.0).abs() < 1e-12));
+//! assert!((scan.crossings[0].frequency - 1.0).abs() < 1e-9);
+//! # Ok::<(), numeric::NumericError>(())
+//! ```
 
 mod critical;
 mod eigen;
