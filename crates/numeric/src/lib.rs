@@ -60,6 +60,7 @@ mod francis;
 mod integrate;
 mod interpolation;
 mod locus;
+mod poly_bridge;
 mod state;
 mod tracking;
 
@@ -73,6 +74,7 @@ pub use eigen::{
 pub use error::{NumericError, Result};
 pub use integrate::{Dopri5Options, Trajectory, dopri5, linear, rk4};
 pub use locus::{RootLocus, damping_factor, root_locus};
+pub use poly_bridge::coefficient_matrices;
 pub use state::{PolynomialMatrix, SecondOrderSystem, companion_matrix};
 pub use tracking::optimal_assignment;
 

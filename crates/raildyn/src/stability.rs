@@ -64,23 +64,8 @@ pub fn critical_point(grouped: &Matrix<Poly>) -> Result<CriticalPoint, ModelErro
 pub fn state_matrix(grouped: &Matrix<Poly>, bindings: &Bindings, w: f64) -> Result<DMatrix<f64>, ModelError> {
     let s = Var::new(names::S);
     let lookup = |v: Var| if v.name() == names::W_INV_SPEED { Some(w) } else { bindings.get(v.name()).copied() };
-    let n = grouped.rows();
-    let degree = (0..n)
-        .flat_map(|i| (0..n).map(move |k| (i, k)))
-        .filter_map(|(i, k)| grouped.get(i, k).degree_in(s))
-        .max()
-        .unwrap_or(0);
-    let mut coefficients = Vec::with_capacity(degree as usize + 1);
-    for d in 0..=degree {
-        let mut a = DMatrix::zeros(n, n);
-        for i in 0..n {
-            for k in 0..n {
-                let c = grouped.get(i, k).coefficient(s, d);
-                a[(i, k)] = c.eval_f64(&lookup).map_err(|e| ModelError::Algebra("state matrix".into(), e))?;
-            }
-        }
-        coefficients.push(a);
-    }
+    let coefficients = numeric::coefficient_matrices(grouped, s, &lookup)
+        .map_err(|e| ModelError::Form(format!("state matrix: {e}")))?;
     numeric::companion_matrix(&coefficients).map_err(|e| ModelError::Form(format!("state matrix: {e}")))
 }
 
