@@ -16,7 +16,9 @@
 //! * **Root loci** — eigenvalue branches tracked continuously over a
 //!   parameter sweep ([`root_locus`], [`damping_factor`]);
 //! * **Time integration** — fixed-step RK4 ([`rk4`]) and adaptive
-//!   Dormand–Prince 5(4) ([`dopri5`]).
+//!   Dormand–Prince 5(4) ([`dopri5`]);
+//! * **The bridge from exact algebra** — the coefficient matrices of a polynomial
+//!   matrix of the `algebra` crate with its symbols bound ([`coefficient_matrices`]).
 //!
 //! Conventions: eigenvalues are ordered by descending real part, then
 //! descending imaginary part ([`eigenvalue_order`]); `max Re λ ≥ 0` counts as
