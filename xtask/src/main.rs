@@ -47,10 +47,13 @@ enum Command {
         #[arg(long, value_name = "PARAM=START:STOP:N")]
         sweep: Option<String>,
         /// Highest speed searched by the eigenvalue scan, in the file's speed unit.
-        #[arg(long, value_name = "SPEED")]
+        #[arg(long, value_name = "SPEED", allow_negative_numbers = true)]
         max_speed: Option<f64>,
     },
 }
+
+/// Largest sweep accepted (a 100,000-point sweep takes about half a minute).
+const MAX_SWEEP_POINTS: usize = 100_000;
 
 struct Sweep {
     key: String,
@@ -67,9 +70,13 @@ fn parse_sweep(text: &str) -> Result<Sweep, String> {
         if x.is_finite() { Ok(x) } else { Err(format!("--sweep: {what} must be finite")) }
     };
     let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
-    let n: usize = n.trim().parse().map_err(|_| format!("--sweep: N `{n}` is not a whole number"))?;
+    let n: u64 = n.trim().parse().map_err(|_| format!("--sweep: N `{n}` is not a whole number"))?;
+    let n = usize::try_from(n).unwrap_or(usize::MAX);
     if n < 2 {
         return Err("--sweep: N must be at least 2".into());
+    }
+    if n > MAX_SWEEP_POINTS {
+        return Err(format!("--sweep: N must be at most {MAX_SWEEP_POINTS}, found {n}"));
     }
     if raildyn::vehicle::VehicleKey::from_name(key.trim()).is_none() {
         return Err(format!("--sweep: `{key}` is not a vehicle-file key"));
@@ -98,6 +105,7 @@ fn analyze(
     {
         return Err("--max-speed must be a positive, finite speed".into());
     }
+
     let sweep = sweep.as_deref().map(parse_sweep).transpose()?;
     let spec = VehicleSpec::from_file(file).map_err(|e| e.to_string())?;
     let analyzer = ledger::analysis::Analyzer::new(spec.model())?;

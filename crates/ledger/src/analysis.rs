@@ -16,7 +16,7 @@ use crate::derived::{leading_order, low_speed_damping_sq};
 use crate::verdict::sig;
 use algebra::{Poly, RatFunc, Var};
 use raildyn::Model;
-use raildyn::evaluate::{Bindings, evaluate, group_bindings};
+use raildyn::evaluate::{Bindings, evaluate};
 use raildyn::model::names;
 use raildyn::stability::{critical_point, state_matrix, undamped};
 use raildyn::vehicle::{ModelKind, VehicleKey, VehicleSpec};
@@ -115,6 +115,29 @@ fn real_roots(c: &[f64]) -> Result<Vec<f64>, String> {
     while c.last().is_some_and(|x| *x == 0.0) {
         c.pop();
     }
+    // Roots at zero (a factor wᵏ) are not crossings: strip them.
+    let zeros = c.iter().take_while(|x| **x == 0.0).count();
+    c.drain(..zeros.min(c.len().saturating_sub(1)));
+    // Rescale w = σy so that the coefficients are balanced (σ from the extreme coefficients).
+    let n = c.len().saturating_sub(1);
+    if n == 0 {
+        return Ok(vec![]);
+    }
+    let sigma = (c[0].abs() / c[n].abs()).powf(1.0 / n as f64);
+    let sigma = if sigma.is_finite() && sigma > 0.0 { sigma } else { 1.0 };
+    let scaled: Vec<f64> = c.iter().enumerate().map(|(k, x)| x * sigma.powi(k as i32)).collect();
+    if scaled.iter().all(|x| x.is_finite()) {
+        return Ok(balanced_real_roots(&scaled)?.into_iter().map(|y| y * sigma).collect());
+    }
+    if c.iter().any(|x| !x.is_finite()) {
+        return Err("the Hurwitz polynomial's coefficients overflow for this vehicle".into());
+    }
+    balanced_real_roots(&c)
+}
+
+/// Real roots of a polynomial with balanced coefficients.
+fn balanced_real_roots(c: &[f64]) -> Result<Vec<f64>, String> {
+    let c = c.to_vec();
     let n = c.len().saturating_sub(1);
     if n == 0 {
         return Ok(vec![]);
@@ -211,15 +234,105 @@ impl Analyzer {
     fn critical_w(&self, b: &Bindings) -> Result<Option<f64>, String> {
         let c: Vec<f64> = self.delta3_in_w.iter().map(|p| poly_value(p, b)).collect::<Result<_, _>>()?;
         let roots = real_roots(&c)?;
+        // w = V₀/V scales with the arbitrary V₀: judge "zero" relative to the roots' own size.
+        let scale = roots.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
         Ok(roots
             .into_iter()
-            .filter(|w| *w > 1e-12)
+            .filter(|w| *w > 1e-12 * scale)
             .fold(None, |best: Option<f64>, w| Some(best.map_or(w, |x| x.max(w)))))
     }
 
+    /// Names the groups that span the widest range, with their file keys (for error messages).
+    fn conditioning_hint(&self, b: &Bindings) -> String {
+        let keys_of = |g: &raildyn::Group| -> String {
+            g.value
+                .variables()
+                .iter()
+                .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let sized: Vec<(&raildyn::Group, f64)> = self
+            .model
+            .groups
+            .iter()
+            .filter_map(|g| b.get(g.name).map(|x| (g, x.abs())))
+            .filter(|(_, x)| *x > 0.0)
+            .collect();
+        let smallest = sized.iter().min_by(|x, y| x.1.total_cmp(&y.1));
+        let largest = sized.iter().max_by(|x, y| x.1.total_cmp(&y.1));
+        match (smallest, largest) {
+            (Some(s), Some(l)) => format!(
+                "the non-dimensional groups of this vehicle span {} ({} = {}, from {}) to {} ({} = {}, from {}): check those keys",
+                sig(s.1, 3),
+                s.0.name,
+                sig(s.1, 3),
+                keys_of(s.0),
+                sig(l.1, 3),
+                l.0.name,
+                sig(l.1, 3),
+                keys_of(l.0)
+            ),
+            _ => "check the vehicle's values".into(),
+        }
+    }
+
     fn critical_speed_of(&self, spec: &VehicleSpec) -> Result<Option<f64>, String> {
-        let b = group_bindings(&self.model, spec).map_err(|e| e.to_string())?;
+        let b = self.checked_groups(spec)?;
         Ok(self.critical_w(&b)?.map(|w| b["V0"] / w))
+    }
+
+    /// The groups of a vehicle, each finite and within the range the numerics can handle;
+    /// otherwise an error naming the group and the file keys it is made of.
+    fn checked_groups(&self, spec: &VehicleSpec) -> Result<Bindings, String> {
+        let mut b = raildyn::evaluate::physical_bindings(spec);
+        // V₀ only sets the scale of the groups; the file's value may be any positive speed. Use
+        // V_ref = √(2fl/m), for which μ = 1, so that the groups stay well scaled for any V₀.
+        let reference = (2.0 * spec.creep_longitudinal() * spec.contact_half_distance() / spec.wheelset_mass()).sqrt();
+        if reference.is_finite() && reference > 0.0 {
+            b.insert("V0".into(), reference);
+        }
+        for g in &self.model.groups {
+            let keys = || -> String {
+                g.value
+                    .variables()
+                    .iter()
+                    .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let x = evaluate(&g.value, &b).map_err(|e| {
+                format!(
+                    "the non-dimensional group {} = {} cannot be evaluated ({e}); check {}",
+                    g.name,
+                    g.value,
+                    keys()
+                )
+            })?;
+            b.insert(g.name.to_owned(), x);
+        }
+        for g in &self.model.groups {
+            let x = b.get(g.name).copied().unwrap_or(f64::NAN);
+            // Tiny groups are legitimate (ε̄₂ → 0 as R → ∞); huge ones overflow the characteristic polynomial.
+            let usable = x.is_finite() && x.abs() < 1e100;
+            if !usable {
+                let keys: Vec<&str> = g
+                    .value
+                    .variables()
+                    .iter()
+                    .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
+                    .collect();
+                return Err(format!(
+                    "the non-dimensional group {} = {} evaluates to {} for this vehicle, outside what the analysis \
+                     can handle; check {}",
+                    g.name,
+                    g.value,
+                    sig(x, 4),
+                    keys.join(", ")
+                ));
+            }
+        }
+        Ok(b)
     }
 
     /// Analyses one vehicle; `speed_limit` bounds the eigenvalue scan (file units).
@@ -229,7 +342,20 @@ impl Analyzer {
         speed_limit: Option<f64>,
         with_sensitivities: bool,
     ) -> Result<Analysis, String> {
-        let b = group_bindings(&self.model, spec).map_err(|e| e.to_string())?;
+        let b = self.checked_groups(spec)?;
+        // Failures past this point come from extreme, ill-conditioned values: say which.
+        self.analyze_with(spec, &b, speed_limit, with_sensitivities)
+            .map_err(|e| format!("{e}; {}", self.conditioning_hint(&b)))
+    }
+
+    fn analyze_with(
+        &self,
+        spec: &VehicleSpec,
+        b: &Bindings,
+        speed_limit: Option<f64>,
+        with_sensitivities: bool,
+    ) -> Result<Analysis, String> {
+        let b = b.clone();
         let (v0, l) = (b["V0"], b["l"]);
         let wc = self.critical_w(&b)?;
         let critical_speed = wc.map(|w| v0 / w);
@@ -268,8 +394,25 @@ impl Analyzer {
             } else {
                 "Δ₃ has no positive root but the eigenvalue scan found a crossing: the two disagree (report this vehicle)".to_owned()
             })
+        } else if let (Some(h), Some(e)) = (critical_speed, critical_speed_eigen)
+            && ((h - e) / h).abs() > 1e-6
+        {
+            Some(format!(
+                "the Hurwitz root ({}) and the eigenvalue scan ({}) disagree: the model is numerically ill-conditioned \
+                 for this vehicle (extreme parameter values); trust neither without checking the inputs",
+                sig(h, 8),
+                sig(e, 8)
+            ))
         } else if crossing.is_none() {
-            Some(format!("no eigenvalue crossing below the speed limit {}", sig(limit, 4)))
+            match critical_speed {
+                Some(h) if h < limit => Some(format!(
+                    "the Hurwitz root gives {} but the eigenvalue scan up to {} found no crossing: the two disagree \
+                     (numerically ill-conditioned vehicle)",
+                    sig(h, 8),
+                    sig(limit, 4)
+                )),
+                _ => Some(format!("no eigenvalue crossing below the speed limit {}", sig(limit, 4))),
+            }
         } else {
             None
         };
@@ -336,9 +479,14 @@ impl Analyzer {
     /// Least-damped roots against speed, and the root locus over speed, as two SVG figures.
     pub fn figures(&self, spec: &VehicleSpec, a: &Analysis) -> Result<(String, String), String> {
         use crate::figures::{Chart, Series, VLine, render_svg};
-        let b = group_bindings(&self.model, spec).map_err(|e| e.to_string())?;
+        let b = self.checked_groups(spec)?;
         let v0 = b["V0"];
-        let speeds: Vec<f64> = (1..=200).map(|i| a.speed_limit * i as f64 / 200.0).collect();
+        // The figures cover up to three times the critical speed (or the scan limit if lower).
+        let top = a.critical_speed.map_or(a.speed_limit, |vc| a.speed_limit.min(3.0 * vc));
+        let speeds: Vec<f64> = (1..=200).map(|i| top / 200.0 * i as f64).collect();
+        if speeds.iter().any(|v| !v.is_finite()) {
+            return Err("the speed range of the figures is not finite (is --max-speed too large?)".into());
+        }
         let family = |v: f64| {
             state_matrix(&self.model.grouped, &b, v0 / v)
                 .map_err(|_| numeric::NumericError::InvalidArgument { what: "speed", reason: "state matrix" })

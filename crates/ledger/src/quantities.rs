@@ -109,8 +109,11 @@ pub fn compute(symbolic: &Symbolic, model: &str, quantity: &str, b: &Bindings) -
                 match crossing {
                     Some(c) => checks.push(format!(
                         "eigenvalues of the state matrix: first crossing at v = {}, relative difference {}",
-                        crate::verdict::sig(c.parameter, 12),
-                        crate::verdict::sig(((c.parameter - vc) / vc).abs().max(1e-17), 2)
+                        crate::verdict::sig(c.parameter, 10),
+                        {
+                            let rel = ((c.parameter - vc) / vc).abs();
+                            if rel < 1e-12 { "below 1e-12".to_owned() } else { crate::verdict::sig(rel, 2) }
+                        }
                     )),
                     None => return Err("the eigenvalue scan found no crossing near the Hurwitz root".into()),
                 }

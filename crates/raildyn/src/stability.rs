@@ -70,21 +70,32 @@ pub fn state_matrix(grouped: &Matrix<Poly>, bindings: &Bindings, w: f64) -> Resu
 }
 
 /// Critical speed `v_c` (non-dimensional) from the eigenvalues, on `v ∈ [lower, upper]`.
+///
+/// The scan runs in `ln v`, so that a wide speed range is sampled evenly in ratio and the
+/// root finder's relative accuracy in the parameter is a relative accuracy in speed.
 pub fn critical_speed_from_eigenvalues(
     grouped: &Matrix<Poly>,
     bindings: &Bindings,
     lower: f64,
     upper: f64,
 ) -> Result<Option<numeric::Crossing>, ModelError> {
-    let family = |v: f64| {
-        state_matrix(grouped, bindings, 1.0 / v).map_err(|_| numeric::NumericError::InvalidArgument {
+    if !(lower > 0.0 && upper > lower && upper.is_finite()) {
+        return Err(ModelError::Form(format!("speed interval [{lower}, {upper}] must be positive and increasing")));
+    }
+    let family = |u: f64| {
+        state_matrix(grouped, bindings, (-u).exp()).map_err(|_| numeric::NumericError::InvalidArgument {
             what: "model",
             reason: "the state matrix could not be evaluated (unbound or non-finite group)",
         })
     };
-    let scan = numeric::scan_stability(family, lower, upper, &numeric::ScanOptions::default())
+    let options = numeric::ScanOptions { parameter_rtol: 1e-15, ..numeric::ScanOptions::default() };
+    let scan = numeric::scan_stability(family, lower.ln(), upper.ln(), &options)
         .map_err(|e| ModelError::Form(format!("eigenvalue scan: {e}")))?;
-    Ok(scan.critical().cloned())
+    Ok(scan.critical().cloned().map(|mut c| {
+        c.parameter = c.parameter.exp();
+        c.bracket = (c.bracket.0.exp(), c.bracket.1.exp());
+        c
+    }))
 }
 
 /// The model's group symbols replaced by numbers, for speed-dependent checks.
