@@ -27,6 +27,8 @@ impl Rational {
     pub const ZERO: Rational = Rational::Small(0, 1);
     /// One.
     pub const ONE: Rational = Rational::Small(1, 1);
+    /// One half.
+    pub const HALF: Rational = Rational::Small(1, 2);
 
     /// The integer `n`.
     pub fn integer(n: i64) -> Rational {

@@ -84,7 +84,7 @@ pub struct Analysis {
     pub kinematic_frequency_per_speed: f64,
     /// The paper's approximate critical speed (eq. 14 or 42), length unit/s.
     pub approx_critical_speed: Option<f64>,
-    /// Relative error of the approximation.
+    /// Relative error of the approximation against the exact undamped critical speed.
     pub approx_relative_error: Option<f64>,
     /// Maximum damping factor of the kinematic mode (as V → 0).
     pub max_damping_factor: f64,
@@ -377,7 +377,14 @@ impl Analyzer {
         }
         let approx = scalar(&self.v0_sq, &b, &[])?;
         let approx_critical_speed = (approx > 0.0).then(|| approx.sqrt() * v0);
-        let approx_relative_error = match (approx_critical_speed, critical_speed) {
+        // The closed form ignores suspension damping: compare it with the exact undamped value.
+        let undamped_exact = {
+            let mut u = b.clone();
+            u.insert("zeta1".into(), 0.0);
+            u.insert("zeta2".into(), 0.0);
+            self.critical_w(&u)?.map(|w| v0 / w)
+        };
+        let approx_relative_error = match (approx_critical_speed, undamped_exact) {
             (Some(a), Some(e)) => Some((a - e) / e),
             _ => None,
         };
@@ -415,6 +422,16 @@ impl Analyzer {
             }
         } else {
             None
+        };
+        let max_damping_factor = scalar(&self.low_speed_damping_sq, &b, &[])?.sqrt();
+        let explanation = if max_damping_factor >= 1.0 {
+            let note = format!(
+                "the low-speed damping factor {} is not below 1: the kinematic mode is not oscillatory at low speed for this vehicle",
+                sig(max_damping_factor, 4)
+            );
+            Some(explanation.map_or(note.clone(), |e| format!("{e}; {note}")))
+        } else {
+            explanation
         };
         let mut sensitivities = BTreeMap::new();
         let mut sensitivities_fd = BTreeMap::new();
@@ -467,7 +484,7 @@ impl Analyzer {
             kinematic_frequency_per_speed: 1.0 / kinematic_wavelength,
             approx_critical_speed,
             approx_relative_error,
-            max_damping_factor: scalar(&self.low_speed_damping_sq, &b, &[])?.sqrt(),
+            max_damping_factor,
             stable_at_all_speeds,
             explanation,
             sensitivities,

@@ -44,7 +44,7 @@ fn parse_expr(text: &str, claim: &Claim) -> Result<RatFunc, String> {
 }
 
 /// The printed side as a rational function, with definitions substituted and `v = 1/w`.
-fn printed_side(claim: &Claim, text: &str) -> Result<RatFunc, String> {
+pub(crate) fn printed_side(claim: &Claim, text: &str) -> Result<RatFunc, String> {
     let mut e = parse_expr(text, claim)?;
     // Definitions may refer to each other: substitute until none is left (bounded).
     for _ in 0..4 {
@@ -121,6 +121,34 @@ fn bindings_for<'a>(ctx: &'a Context, model: &str) -> &'a Bindings {
     if model == "bogie" { &ctx.bogie.raw } else { &ctx.wheelset.raw }
 }
 
+/// Arbitrary but fixed test values for coordinates, the Laplace variable, the speed, and the
+/// suspension dampings (zero in the example, so that damping terms are exercised).
+const FIXED: &[(&str, f64)] = &[
+    ("d1", 200.0),
+    ("d2", 300.0),
+    ("zeta1", 0.02),
+    ("zeta2", 0.03),
+    ("s", 0.37),
+    ("q1", 0.011),
+    ("q2", 0.0043),
+    ("q1d", 0.031),
+    ("q2d", -0.017),
+    ("q1dd", 0.21),
+    ("q2dd", -0.13),
+    ("V", 90.0),
+    ("Q1", 1200.0),
+    ("phi1", 0.013),
+    ("phi2", 0.007),
+    ("phi1d", 0.02),
+    ("phi2d", -0.011),
+    ("phi1dd", 0.05),
+    ("phi2dd", 0.03),
+];
+
+fn fixed_value(name: &str) -> Option<f64> {
+    FIXED.iter().find(|f| f.0 == name).map(|f| f.1)
+}
+
 /// Values for the free symbols of a formula when it is evaluated at the example:
 /// the example's groups and physical data, the critical point for `ν` and `w`
 /// where the claim is about it, and fixed arbitrary values for the rest.
@@ -135,31 +163,10 @@ fn evaluate_at_example(ctx: &Context, claim: &Claim, model: &str, e: &RatFunc) -
     } else {
         (critical("nuc_sq").map(f64::sqrt), critical("wc_sq").map(f64::sqrt))
     };
-    // Arbitrary but fixed test values for coordinates, the Laplace variable and the speed.
-    let fixed = [
-        ("d1", 200.0),
-        ("d2", 300.0),
-        ("s", 0.37),
-        ("q1", 0.011),
-        ("q2", 0.0043),
-        ("q1d", 0.031),
-        ("q2d", -0.017),
-        ("q1dd", 0.21),
-        ("q2dd", -0.13),
-        ("V", 90.0),
-        ("Q1", 1200.0),
-        ("phi1", 0.013),
-        ("phi2", 0.007),
-        ("phi1d", 0.02),
-        ("phi2d", -0.011),
-        ("phi1dd", 0.05),
-        ("phi2dd", 0.03),
-    ];
-    // Suspension dampings are zero in the example: give them test values so damping terms are exercised.
     let lookup = |v: Var| match v.name() {
         "nu" => nu,
         "w" => w,
-        n => fixed.iter().find(|f| f.0 == n).map(|f| f.1).or_else(|| b.get(n).copied()),
+        n => fixed_value(n).or_else(|| b.get(n).copied()),
     };
     e.eval_f64(&lookup).ok()
 }
@@ -195,6 +202,7 @@ fn blank(claim: &Claim) -> ClaimResult {
         rel_error: None,
         verdict: Verdict::NotCheckable,
         diagnosis: None,
+        ocr_suspect: claim.ocr_suspect,
         derived_text: None,
         derived_latex: None,
         printed_latex: None,
@@ -226,7 +234,7 @@ fn derived_scalar(ctx: &Context, claim: &Claim) -> Result<RatFunc, String> {
     }
 }
 
-fn rhs_text(claim: &Claim) -> &str {
+pub(crate) fn rhs_text(claim: &Claim) -> &str {
     match claim.kind {
         ClaimKind::Formula => claim.printed.split_once('=').map_or(claim.printed.as_str(), |(_, r)| r.trim()),
         _ => claim.printed.split(['=', '>']).next().unwrap_or("").trim(),
@@ -321,7 +329,12 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
             ));
         } else {
             r.verdict = Verdict::Discrepancy;
-            r.diagnosis = Some(format!("not even the leading order agrees: printed/derived → {lead}"));
+            r.diagnosis = Some(match simple_factor(&lead, &ctx.symbols) {
+                Some(f) => format!(
+                    "to leading order printed = derived × ${f}$: a constant factor wrong in the printed formula"
+                ),
+                None => format!("not even the leading order agrees: printed/derived → {lead}"),
+            });
         }
     } else {
         r.verdict = Verdict::Discrepancy;
@@ -359,12 +372,49 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
     };
     let d_num = evaluate_at_example(ctx, claim, model_name, d_eval);
     let p_num = evaluate_at_example(ctx, claim, model_name, p_eval);
+    // Also at a generic point: the example has μ = μ′ and k₁ = k₂, which hides some confusions.
+    let mut generic_rel = None;
+    if claim.kind == ClaimKind::Formula {
+        let generic = |e: &RatFunc| {
+            let skew = [("mu_p", 1.13), ("f_p", 1.13), ("eps1", 1.21), ("k1", 1.21), ("j", 0.93), ("C", 0.93)];
+            let b = bindings_for(ctx, model_name);
+            let lookup = |v: Var| {
+                let base = b.get(v.name()).copied();
+                skew.iter().find(|s| s.0 == v.name()).map(|s| s.1).zip(base).map(|(f, x)| f * x).or(base)
+            };
+            let relations_ok = claim.at_critical.is_empty();
+            // At the critical point of the skewed parameters when the claim is about it.
+            let critical = |n: &str| match ctx.symbolic.get(&format!("{model_name}.{n}")) {
+                Some(Derived::Scalar(x)) => x.eval_f64(&|v: Var| lookup(v)).ok().map(f64::sqrt),
+                _ => None,
+            };
+            let (nu, w) =
+                if relations_ok { (Some(0.61), Some(1.0 / 0.9)) } else { (critical("nuc_sq"), critical("wc_sq")) };
+            let value = |v: Var| match v.name() {
+                "nu" => nu,
+                "w" => w,
+                n => fixed_value(n).or_else(|| lookup(v)),
+            };
+            e.eval_f64(&value).ok()
+        };
+        if let (Some(d), Some(p)) = (generic(d_eval), generic(p_eval)) {
+            let rel = if d != 0.0 { ((p - d) / d).abs() } else { (p - d).abs() };
+            generic_rel = Some(rel);
+            r.checks.push(format!(
+                "numeric at a generic point (μ′ = 1.13μ, ε₁ × 1.21, j × 0.93): derived {}, printed {}, relative difference {}",
+                sig(d, 10),
+                sig(p, 10),
+                if rel < 1e-12 { "below 1e-12".to_owned() } else { sig(rel, 3) }
+            ));
+        }
+    }
     if claim.kind == ClaimKind::Formula {
         r.computed_raw = d_num;
         r.computed_intermediates = p_num;
         if let (Some(d), Some(p)) = (d_num, p_num) {
             let rel = if d != 0.0 { ((p - d) / d).abs() } else { (p - d).abs() };
-            r.rel_error = Some(rel);
+            // The larger of the errors at the example and at the generic point.
+            r.rel_error = Some(generic_rel.map_or(rel, |g: f64| g.max(rel)));
             r.checks.push(format!(
                 "numeric at the {model_name} example: derived {}, printed {}, relative difference {}",
                 sig(d, 10),
@@ -420,14 +470,13 @@ fn check_matrix(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
         r.checks.push(format!("symbolic: {}", entries.join("; ")));
         let mut found = Vec::new();
         for (from, to, why) in SWAPS {
-            let ok = mismatched.iter().all(|(i, k, text, d)| {
+            let ok = mismatched.iter().all(|(_, _, text, d)| {
                 printed_side(claim, text)
                     .and_then(|p| {
                         p.substitute(var(from), &RatFunc::from_poly(Poly::symbol(to))).map_err(|e| e.to_string())
                     })
                     .and_then(|p| Ok(physical(model, &p)? == physical(model, d)?))
                     .unwrap_or(false)
-                    && (*i, *k) != (usize::MAX, usize::MAX)
             });
             if ok {
                 found.push(format!("the printed entries hold with {why} — hypothesis"));
@@ -485,18 +534,8 @@ fn check_value(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
     let example = if model == "bogie" { &ctx.bogie } else { &ctx.wheelset };
     let (raw, inter) =
         if coned { (&example.raw_coned, &example.intermediates_coned) } else { (&example.raw, &example.intermediates) };
-    let ratio_of = |b_ws: &Bindings, b_bg: &Bindings| -> Result<f64, String> {
-        let a = compute(&ctx.symbolic, "bogie", "kinematic_wavelength", b_bg)?.value;
-        let b = compute(&ctx.symbolic, "wheelset", "kinematic_wavelength", b_ws)?.value;
-        Ok(a / b)
-    };
     let is_group = ctx.symbolic.model_for(model).group(quantity).is_some();
-    let (raw_value, inter_value) = if quantity == "wavelength_ratio" {
-        (
-            ratio_of(&ctx.wheelset.raw, &ctx.bogie.raw)?,
-            Some(ratio_of(&ctx.wheelset.intermediates, &ctx.bogie.intermediates)?),
-        )
-    } else {
+    let (raw_value, inter_value) = {
         let raw_c = compute(&ctx.symbolic, model, quantity, raw)?;
         r.checks.extend(raw_c.checks.iter().map(|c| format!("raw data: {c}")));
         let inter_value = if !claim.formula.is_empty() {

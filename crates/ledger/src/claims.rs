@@ -119,6 +119,9 @@ pub struct Claim {
     /// formula claim, whose printed side is evaluated at the printed intermediates.
     #[serde(default)]
     pub formula: String,
+    /// True when a discrepancy is more likely a defect of the OCR copy than of the paper.
+    #[serde(default)]
+    pub ocr_suspect: bool,
     /// Why the claim cannot be checked here (then it is `not-checkable`).
     #[serde(default)]
     pub not_checkable: String,

@@ -65,7 +65,7 @@ pub fn leading_order(e: &RatFunc, large: &[Var]) -> Result<(RatFunc, i64), Model
     Ok((RatFunc::new(n, d).map_err(|e| err("leading order", e))?, kn - kd))
 }
 
-/// The damping factor `−Re λ/|Im λ|` of the oscillatory root as `v → 0`, squared:
+/// The damping factor (ratio `−Re λ/|λ|`) of the oscillatory root as `v → 0`, squared:
 /// with `s = x/w`, the leading order in `w` of the characteristic polynomial is a
 /// quadratic `a x² + b x + c`, whose damping factor is `b/(2√(ac))`.
 pub fn low_speed_damping_sq(characteristic: &Poly) -> Result<RatFunc, ModelError> {
@@ -279,7 +279,7 @@ impl Symbolic {
         };
         let (t, v_susp, stiffness) = (result("T")?, result("V_suspension")?, result("gravitational stiffness")?);
         let sym = |n: &str| rf(&Poly::symbol(n));
-        let half = RatFunc::constant(Rational::new(1, 2).unwrap_or(Rational::ONE));
+        let half = RatFunc::constant(Rational::HALF);
         let (l, v0, mass) = (sym("l"), sym("V0"), sym("m"));
         let w_speed = v0.checked_div(&sym("w")).map_err(|e| err("energies", e))?;
         let substitutions = [

@@ -76,20 +76,30 @@ fn critical_cycle(ctx: &Context, b: &Bindings) -> Result<Cycle, String> {
     let (phi1, phi2) = (critical.vector[0], critical.vector[1]);
     let (a1, a2) = (phi1.norm(), phi2.norm());
     let sin_theta = (phi1 / phi2).arg().sin();
-    let (alpha, mu, mu_p, j, e1, e2) = (b["alpha"], b["mu"], b["mu_p"], b["j"], b["eps1"], b["eps2bb"]);
+    let (j, e1, e2) = (b["j"], b["eps1"], b["eps2bb"]);
+    // The integrands are the paper's printed F (eq. 26), P and M (eq. 23), as collected in the
+    // definitions of the eq. (27) claim: never retyped here.
+    let energy_claim = ctx.claims.iter().find(|c| c.id == "W65-EQ27").ok_or("the ledger has no W65-EQ27")?;
+    let dissipation = crate::check::printed_side(energy_claim, "2*F")?;
+    let traction = crate::check::printed_side(energy_claim, "P*v + M*Omega")?;
+    let eval_at = |e: &RatFunc, x: &numeric::DVector<f64>| {
+        e.eval_f64(&|v: Var| match v.name() {
+            "phi1" => Some(x[0]),
+            "phi2" => Some(x[1]),
+            "phi1d" => Some(x[2]),
+            "phi2d" => Some(x[3]),
+            "w" => Some(1.0 / vc),
+            n => b.get(n).copied(),
+        })
+        .unwrap_or(f64::NAN)
+    };
     let rhs = |_t: f64, x: &numeric::DVector<f64>| {
         let q = numeric::DVector::from_column_slice(&x.as_slice()[..4]);
         let dq = &a * &q;
-        let (p1, p2, d1, d2) = (x[0], x[1], x[2], x[3]);
-        let gamma = -(alpha * p1 + d2 / vc);
-        let gamma_p = d1 / vc - p2;
-        let dissipation = mu * vc * gamma * gamma + mu_p * vc * gamma_p * gamma_p;
-        let traction_force = -mu_p * p2 * (d1 / vc - p2);
-        let torque_power = vc * mu * alpha * p1 * (alpha * p1 + d2 / vc);
         let mut out = numeric::DVector::zeros(6);
         out.as_mut_slice()[..4].copy_from_slice(dq.as_slice());
-        out[4] = dissipation;
-        out[5] = traction_force * vc + torque_power;
+        out[4] = eval_at(&dissipation, x);
+        out[5] = eval_at(&traction, x);
         out
     };
     let x0: Vec<f64> = critical.vector.iter().take(4).map(|z| z.re).chain([0.0, 0.0]).collect();
@@ -115,6 +125,21 @@ fn critical_cycle(ctx: &Context, b: &Bindings) -> Result<Cycle, String> {
     })
 }
 
+/// A printed cycle formula at the critical mode: `a1`, `a2`, `sin_theta`, `nu`, `vc`, `w = 1/v`, `pi`.
+fn evaluate_cycle_formula(e: &RatFunc, c: &Cycle, b: &Bindings) -> Result<f64, String> {
+    e.eval_f64(&|v: Var| match v.name() {
+        "a1" => Some(c.a1),
+        "a2" => Some(c.a2),
+        "sin_theta" => Some(c.sin_theta),
+        "nu" => Some(c.nu),
+        "vc" => Some(c.v),
+        "w" => Some(1.0 / c.v),
+        "pi" => Some(std::f64::consts::PI),
+        n => b.get(n).copied(),
+    })
+    .map_err(|e| e.to_string())
+}
+
 fn relative(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
@@ -134,8 +159,8 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
             }
             ok
         }
-        "wheelset.stiffness_stabilising" | "bogie.stiffness_stabilising" => {
-            let model = if claim.predicate.starts_with("bogie") { "bogie" } else { "wheelset" };
+        "wheelset.stiffness_stabilising" => {
+            let model = "wheelset";
             let b = if model == "bogie" { &bg.raw } else { &ws.raw };
             let base = speed(ctx, model, b)?;
             let stiffer = speed(ctx, model, &regroup(ctx, model, &scaled(b, &["k1", "k2"], 1.1))?)?;
@@ -157,7 +182,7 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
         "wheelset.wear_lowers_critical_speed" => {
             let worn = speed(ctx, "wheelset", &ws.raw)?;
             let new = speed(ctx, "wheelset", &ws.raw_coned)?;
-            lines.push(format!("coned {} ft/s, worn (R = 0.787 ft) {} ft/s", sig(new, 5), sig(worn, 5)));
+            lines.push(format!("coned {} ft/s, worn (the file's tread radius) {} ft/s", sig(new, 5), sig(worn, 5)));
             worn < new
         }
         "wheelset.frequency_independent_of_creep_scale" => {
@@ -191,21 +216,37 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
         }
         "wheelset.conformal_limit_finite" => {
             let r_p = ws.raw["R_p"];
-            let mut values = Vec::new();
+            let (mut approx, mut exact) = (Vec::new(), Vec::new());
             for gap in [1e-3, 1e-5, 1e-7] {
                 let mut p = ws.raw.clone();
                 p.insert("R".into(), r_p * (1.0 + gap));
-                values.push(
-                    compute(&ctx.symbolic, "wheelset", "critical_speed_approx", &regroup(ctx, "wheelset", &p)?)?.value,
-                );
+                let b = regroup(ctx, "wheelset", &p)?;
+                approx.push(compute(&ctx.symbolic, "wheelset", "critical_speed_approx", &b)?.value);
+                exact.push(compute(&ctx.symbolic, "wheelset", "critical_speed", &b).ok().map(|c| c.value));
             }
+            let show = |x: &Option<f64>| x.map_or("stable at all speeds".to_owned(), |v| format!("{} ft/s", sig(v, 7)));
             lines.push(format!(
-                "R = R′(1 + 10⁻³, 10⁻⁵, 10⁻⁷): v₀ = {}, {}, {} ft/s",
-                sig(values[0], 7),
-                sig(values[1], 7),
-                sig(values[2], 7)
+                "R = R′(1 + 10⁻³, 10⁻⁵, 10⁻⁷): approximate v₀ (eq. 14/34) = {}, {}, {} ft/s; exact (Hurwitz) {}, {}, {}",
+                sig(approx[0], 7),
+                sig(approx[1], 7),
+                sig(approx[2], 7),
+                show(&exact[0]),
+                show(&exact[1]),
+                show(&exact[2])
             ));
-            values.iter().all(|v| v.is_finite()) && ((values[2] - values[1]) / values[1]).abs() < 1e-4
+            let approx_finite =
+                approx.iter().all(|v| v.is_finite()) && ((approx[2] - approx[1]) / approx[1]).abs() < 1e-4;
+            if approx_finite && exact[2].is_none() {
+                r.diagnosis = Some(
+                    "holds for the approximate formula (14)/(34) only: as R → R′ the gravitational stiffness grows \
+                     without bound and the exact Hurwitz condition gives stability at all speeds (the inequality \
+                     W65-ALLSPEEDS is met)"
+                        .into(),
+                );
+                false
+            } else {
+                approx_finite && exact.iter().all(Option::is_some)
+            }
         }
         "wheelset.suspension_damping_lowers_kinematic_frequency" => {
             let Some(Derived::Scalar(e)) = ctx.symbolic.get("wheelset.kinematic_damped_nu_sq") else {
@@ -248,23 +289,19 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
         }
         "energy.eq30" | "energy.eq31" => {
             let c = critical_cycle(ctx, &ws.raw)?;
-            let (mu, mu_p, alpha, pi) = (ws.raw["mu"], ws.raw["mu_p"], ws.raw["alpha"], std::f64::consts::PI);
-            let (nu, v, a1, a2, st) = (c.nu, c.v, c.a1, c.a2, c.sin_theta);
-            let (printed, integrated, name) = if claim.predicate == "energy.eq30" {
-                let p = mu * v * pi / nu
-                    * (a2 * a2 * nu * nu / (v * v) + alpha * alpha * a1 * a1 + 2.0 * alpha * a1 * a2 * nu * st / v)
-                    + mu_p * v * pi / nu * (a1 * a1 * nu * nu / (v * v) + a2 * a2 + 2.0 * a1 * a2 * nu * st / v);
-                (p, c.dissipation, "2∫F")
+            let printed_formula =
+                crate::check::printed_side(claim, claim.printed.split_once('=').map_or("", |x| x.1).trim())?;
+            let printed = evaluate_cycle_formula(&printed_formula, &c, &ws.raw)?;
+            let (integrated, name) = if claim.predicate == "energy.eq30" {
+                (c.dissipation, "2∫F")
             } else {
-                let p = mu * alpha * a1 * v * pi / nu * (alpha * a1 + a2 * nu * st / v)
-                    + mu_p * pi * a2 * v / nu * (a1 * nu * st / v + a2);
-                (p, c.traction, "v∫P + Ω∫M")
+                (c.traction, "v∫P + Ω∫M")
             };
             lines.push(format!(
                 "printed closed form with a₁ = {}, a₂ = {}, sin θ = {}: {}; time integration: {name} = {} per cycle",
-                sig(a1, 8),
-                sig(a2, 8),
-                sig(st, 8),
+                sig(c.a1, 8),
+                sig(c.a2, 8),
+                sig(c.sin_theta, 8),
                 sig(printed, 10),
                 sig(integrated, 10)
             ));
@@ -276,11 +313,17 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
         "energy.eq33" => {
             let c = critical_cycle(ctx, &ws.raw)?;
             let b = &ws.raw;
-            let (mu, mu_p, alpha, j, e1, e2) = (b["mu"], b["mu_p"], b["alpha"], b["j"], b["eps1"], b["eps2bb"]);
+            let printed_formula =
+                crate::check::printed_side(claim, claim.printed.split_once('=').map_or("", |x| x.1).trim())?;
             let v0 = compute(&ctx.symbolic, "wheelset", "critical_speed_approx", b)?.value / b["V0"];
-            let separation = ((e1 - j * e2) / (mu_p * j + mu)).powi(2) * (mu * alpha + mu_p) * c.a1 * c.a1;
-            let as_printed = std::f64::consts::PI * c.v / (alpha * v0).sqrt() * separation;
-            let as_derived = std::f64::consts::PI * c.v / (alpha.sqrt() * v0) * separation;
+            // `root` stands for the square root as printed, √(αv₀); the alternative reading is √α·v₀.
+            let mut as_printed_b = b.clone();
+            as_printed_b.insert("root".into(), (b["alpha"] * v0).sqrt());
+            as_printed_b.insert("v0".into(), v0);
+            let mut other_b = as_printed_b.clone();
+            other_b.insert("root".into(), b["alpha"].sqrt() * v0);
+            let as_printed = evaluate_cycle_formula(&printed_formula, &c, &as_printed_b)?;
+            let as_derived = evaluate_cycle_formula(&printed_formula, &c, &other_b)?;
             lines.push(format!(
                 "time integration 2∫F = {} per cycle; printed √(αv₀) reading {}, √α·v₀ reading {}",
                 sig(c.dissipation, 8),
@@ -292,7 +335,8 @@ pub fn check(ctx: &Context, claim: &Claim, mut r: ClaimResult) -> Result<ClaimRe
             r.rel_error = Some(relative(as_printed, c.dissipation));
             if relative(as_printed, c.dissipation) >= 1e-6 && relative(as_derived, c.dissipation) < 1e-6 {
                 r.diagnosis = Some(format!(
-                    "as printed, π v_c/√(α v₀) is off by {}; with π v_c/(√α v₀) it agrees to {} — hypothesis: the bracket of the square root (α only) was lost",
+                    "as printed, π v_c/√(α v₀) is off by {}; with π v_c/(√α v₀) it agrees to {} — hypothesis: the \
+                     square root was meant over α only",
                     sig(relative(as_printed, c.dissipation), 2),
                     sig(relative(as_derived, c.dissipation).max(1e-16), 2)
                 ));

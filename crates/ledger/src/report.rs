@@ -47,10 +47,11 @@ fn index(v: &Verification) -> String {
     );
     for r in v.results.iter().filter(|r| r.verdict == crate::Verdict::Discrepancy) {
         out.push_str(&format!(
-            "| [{}]({}.md#{}) | `{}` | {} | {} | {} |\n",
+            "| [{}]({}.md#{}){} | `{}` | {} | {} | {} |\n",
             r.id,
             r.topic,
             r.id.to_lowercase(),
+            if r.ocr_suspect { " *OCR?*" } else { "" },
             escape(&r.printed),
             r.computed_raw.map_or("–".into(), |x| sig(x, 6)),
             r.rel_error.map_or("–".into(), |x| sig(x, 2)),

@@ -61,9 +61,10 @@ pub struct ClaimResult {
     pub printed: String,
     /// Unit of a printed number.
     pub unit: Option<String>,
-    /// Value computed from the raw physical data (numbers), or the derived side at the example (formulas).
+    /// Numbers: the value from the raw physical data. Formulas: the derived side evaluated at the example.
     pub computed_raw: Option<f64>,
-    /// Value computed from the paper's printed intermediates (numbers), or the printed side at the example (formulas).
+    /// Numbers: the value from the paper's printed intermediates. Formulas: the printed side evaluated at the
+    /// example (raw data), so that `rel_error` is the error of the printed formula there.
     pub computed_intermediates: Option<f64>,
     /// Relative error of the printed value (numbers) or of the printed formula at the example.
     pub rel_error: Option<f64>,
@@ -71,6 +72,8 @@ pub struct ClaimResult {
     pub verdict: Verdict,
     /// Cause of a discrepancy, when one is found (a hypothesis), or why a claim is not checkable.
     pub diagnosis: Option<String>,
+    /// A discrepancy more likely caused by the OCR copy than by the paper.
+    pub ocr_suspect: bool,
     /// The derived expression (plain text).
     #[serde(skip)]
     pub derived_text: Option<String>,

@@ -118,7 +118,7 @@ pub fn contact_geometry(derivation: &mut Derivation) -> Result<Contact, ModelErr
     });
 
     // Rolling radius: r − r₀ = R (cos δ₀ − cos δ) ≈ (R/2)(δ² − δ₀²), kept to first order in q₁.
-    let half = RatFunc::constant(Rational::new(1, 2).unwrap_or(Rational::ONE));
+    let half = RatFunc::constant(Rational::HALF);
     let radius_change = |delta: &RatFunc| -> Result<RatFunc, ModelError> {
         let change = &(&half * &r) * &(&(delta * delta) - &(&delta0 * &delta0));
         first_order(&change, &[var("q1")])
@@ -271,7 +271,7 @@ fn lagrange(
     derivation: &mut Derivation,
     id: &'static str,
 ) -> Result<[RatFunc; 2], ModelError> {
-    let half = RatFunc::constant(Rational::new(1, 2).unwrap_or(Rational::ONE));
+    let half = RatFunc::constant(Rational::HALF);
     let qd = |i: usize| RatFunc::from_poly(Poly::var(coordinates.qd[i]));
     let q = |i: usize| RatFunc::from_poly(Poly::var(coordinates.q[i]));
     let kinetic = &half * &(&(&carrier.mass * &(&qd(0) * &qd(0))) + &(&carrier.yaw_inertia * &(&qd(1) * &qd(1))));

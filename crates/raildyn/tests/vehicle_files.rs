@@ -110,20 +110,7 @@ fn wheelset_file_holds_the_papers_values() {
     assert_eq!(wheelset.contact_angle(), 0.05);
     assert!(wheelset.bogie().is_none());
     assert_eq!(wheelset.value(VehicleKey::SemiWheelbase), None);
-
-    // The paper's non-dimensional values after eq. (9): mu = 16.7, j = 0.640,
-    // eps1 = 0.1176, eps2 = 0.0694. The data give eps1 = 2 k1 d^2/(m V0^2) =
-    // 0.11736, 0.2 % below the printed value, hence the looser tolerance.
-    let (m, l, v0) = (90.0, 2.5, 100.0);
-    let mu = 2.0 * wheelset.creep_longitudinal() * l / (m * v0 * v0);
-    let j = wheelset.wheelset_yaw_inertia() / (m * l * l);
-    let d = wheelset.suspension_half_span();
-    let eps1 = 2.0 * wheelset.k_longitudinal() * d * d / (m * v0 * v0);
-    let eps2 = 2.0 * wheelset.k_lateral() * l * l / (m * v0 * v0);
-    assert_relative_eq!(mu, 16.7, max_relative = 2e-3);
-    assert_relative_eq!(j, 0.640, max_relative = 1e-3);
-    assert_relative_eq!(eps1, 0.1176, max_relative = 3e-3);
-    assert_relative_eq!(eps2, 0.0694, max_relative = 1e-3);
+    // The non-dimensional values these data give are claims of the ledger (W65-V-WS-*), not tested here.
 }
 
 #[test]
@@ -151,19 +138,7 @@ fn bogie_file_holds_the_papers_values() {
     assert_eq!(frame.bogie_mass(), 400.0);
     assert_eq!(frame.bogie_yaw_inertia(), 6000.0);
     assert_eq!(frame.semi_wheelbase(), 1.70 * 2.5);
-
-    // The paper's values after eq. (44): gamma = 4.44, jbar = 10.67,
-    // eps1 = 0.470, eps2 = 0.278, mubar = mu + mu' beta^2 = 65.0; the data give
-    // mubar = 64.83 (65.0 follows from the rounded mu = 16.7).
-    let (m, l, v0) = (90.0, 2.5, 100.0);
-    let beta = frame.semi_wheelbase() / l;
-    let mu = 2.0 * bogie.creep_longitudinal() * l / (m * v0 * v0);
-    let d = bogie.suspension_half_span();
-    assert_relative_eq!(frame.bogie_mass() / m, 4.44, max_relative = 1e-3);
-    assert_relative_eq!(frame.bogie_yaw_inertia() / (m * l * l), 10.67, max_relative = 1e-3);
-    assert_relative_eq!(2.0 * bogie.k_longitudinal() * d * d / (m * v0 * v0), 0.470, max_relative = 2e-3);
-    assert_relative_eq!(2.0 * bogie.k_lateral() * l * l / (m * v0 * v0), 0.278, max_relative = 1e-3);
-    assert_relative_eq!(mu * (1.0 + beta * beta), 65.0, max_relative = 3e-3);
+    // The non-dimensional values these data give are claims of the ledger (W65-V-BG-*), not tested here.
 }
 
 #[test]
