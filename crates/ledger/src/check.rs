@@ -248,6 +248,21 @@ fn check_formula(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
     let derived = derived_scalar(ctx, claim)?;
     let printed_text = rhs_text(claim);
     let printed = printed_side(claim, printed_text)?;
+    // Keep only the listed powers of s on both sides.
+    let (printed, derived) = if claim.coefficients.is_empty() {
+        (printed, derived)
+    } else {
+        let s = var("s");
+        let keep = |e: &RatFunc| -> Result<RatFunc, String> {
+            let mut out = RatFunc::zero();
+            for k in &claim.coefficients {
+                let c = raildyn::derivation::coefficient(e, s, *k).map_err(|e| e.to_string())?;
+                out = &out + &(&c * &RatFunc::from_poly(Poly::var(s).pow(*k)));
+            }
+            Ok(out)
+        };
+        (keep(&printed)?, keep(&derived)?)
+    };
     r.printed_latex = Some(ctx.symbols.ratfunc(&printed));
     r.derived_text = Some(derived.to_string());
     r.derived_latex = Some(ctx.symbols.ratfunc(&derived));
@@ -612,6 +627,7 @@ fn check_value(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
             }
         }
         let printed_conicity = ctx.wheelset.intermediates.get("lambda").copied();
+        let mut tried = 2;
         // For a printed group the intermediates contain the printed value itself: search the raw data only.
         let sets: &[(&str, &Bindings)] =
             if is_group { &[("raw data", raw)] } else { &[("raw data", raw), ("printed intermediates", inter)] };
@@ -620,6 +636,7 @@ fn check_value(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
                 break;
             }
             for slip in slips(base, printed_conicity) {
+                tried += 1;
                 let q = if slip.approximate {
                     if quantity != "critical_speed" {
                         continue;
@@ -632,7 +649,7 @@ fn check_value(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
                     && within(c.value)
                 {
                     found.push(format!(
-                        "{} from the {set_name} with {} gives {} — hypothesis",
+                        "{} from the {set_name} with {} gives {} — hypothesis (slip {tried} of the documented family)",
                         claim.printed,
                         slip.description,
                         sig(c.value, 5)
@@ -646,7 +663,7 @@ fn check_value(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
         }
         r.diagnosis = Some(if found.is_empty() {
             format!(
-                "neither the raw data ({}) nor the printed intermediates ({}) reproduce it, and no slip in the documented family does",
+                "neither the raw data ({}) nor the printed intermediates ({}) reproduce it, and none of the {tried} slips of the documented family does",
                 sig(raw_value, 5),
                 inter_value.map_or("not applicable".into(), |x| sig(x, 5))
             )

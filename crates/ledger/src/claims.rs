@@ -119,6 +119,9 @@ pub struct Claim {
     /// formula claim, whose printed side is evaluated at the printed intermediates.
     #[serde(default)]
     pub formula: String,
+    /// Compare only these powers of `s` (e.g. `[0, 1]`: "the coefficients of order one and zero").
+    #[serde(default)]
+    pub coefficients: Vec<u32>,
     /// True when a discrepancy is more likely a defect of the OCR copy than of the paper.
     #[serde(default)]
     pub ocr_suspect: bool,
@@ -154,7 +157,7 @@ pub struct PrintedNumber {
     pub half_unit: f64,
 }
 
-/// Reads `"94.9"` as 94.9 ± 0.05, `"160"` as 160 ± 0.5, `"-89.04"` as −89.04 ± 0.005.
+/// Reads `"12.3"` as 12.3 ± 0.05, `"250"` as 250 ± 0.5, `"-7.25"` as −7.25 ± 0.005.
 pub fn printed_number(text: &str) -> Option<PrintedNumber> {
     let t = text.trim();
     let value: f64 = t.parse().ok()?;
@@ -170,10 +173,10 @@ mod tests {
 
     #[test]
     fn printed_precision() {
-        assert!((printed_number("94.9").unwrap().half_unit - 0.05).abs() < 1e-15);
-        let p = printed_number("160").unwrap();
-        assert_eq!((p.value, p.half_unit), (160.0, 0.5));
-        let p = printed_number("-89.04").unwrap();
+        assert!((printed_number("12.3").unwrap().half_unit - 0.05).abs() < 1e-15);
+        let p = printed_number("250").unwrap();
+        assert_eq!((p.value, p.half_unit), (250.0, 0.5));
+        let p = printed_number("-7.25").unwrap();
         assert!((p.half_unit - 0.005).abs() < 1e-15);
         assert!(printed_number("abc").is_none());
     }

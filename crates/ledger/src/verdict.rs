@@ -117,7 +117,7 @@ mod tests {
         assert_eq!(sig(94.72817, 6), "94.7282");
         assert_eq!(sig(-89.0412, 5), "-89.041");
         assert_eq!(sig(0.000123456, 3), "0.000123");
-        assert_eq!(sig(1.5e-9, 3), "1.50e-9");
+        assert_eq!(sig(2.5e-9, 3), "2.50e-9");
         assert_eq!(sig(0.0, 3), "0");
     }
 }
