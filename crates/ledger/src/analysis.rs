@@ -418,7 +418,13 @@ impl Analyzer {
                     sig(h, 8),
                     sig(limit, 4)
                 )),
-                _ => Some(format!("no eigenvalue crossing below the speed limit {}", sig(limit, 4))),
+                Some(h) => Some(format!(
+                    "no eigenvalue crossing below the speed limit {}: the linear critical speed lies above it \
+                     (the Hurwitz condition places it at {}), so none is reported",
+                    sig(limit, 4),
+                    sig(h, 6)
+                )),
+                None => Some(format!("no eigenvalue crossing below the speed limit {}", sig(limit, 4))),
             }
         } else {
             None
@@ -472,6 +478,8 @@ impl Analyzer {
                 }
             }
         }
+        // A critical speed above the speed limit asked for is not reported (the analysis did not reach it).
+        let critical_speed = critical_speed.filter(|h| *h <= limit);
         Ok(Analysis {
             model: spec.model().name().to_owned(),
             units: spec.units().name().to_owned(),
