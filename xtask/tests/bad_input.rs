@@ -234,7 +234,10 @@ fn assert_finite_json(j: &serde_json::Value, context: &str) {
         }
     }
     assert!(j["stable_at_all_speeds"].is_boolean(), "{context}: {j}");
-    assert_eq!(j["stable_at_all_speeds"].as_bool(), Some(j["critical_speed"].is_null()), "{context}: {j}");
+    // Stable at all speeds implies no critical speed; a null critical speed may also mean "above the limit".
+    if j["stable_at_all_speeds"].as_bool() == Some(true) {
+        assert!(j["critical_speed"].is_null(), "{context}: {j}");
+    }
     for table in ["sensitivities", "sensitivities_fd"] {
         for (key, value) in j[table].as_object().unwrap_or_else(|| panic!("{context}: `{table}` missing")) {
             assert!(value.as_f64().is_some_and(f64::is_finite), "{context}: {table}.{key} = {value}");
