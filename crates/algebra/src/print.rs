@@ -10,31 +10,44 @@ use crate::rational::Rational;
 use crate::var::Var;
 use std::collections::BTreeMap;
 
-/// Plain-text form of a polynomial, e.g. `j*s^4 + mu*w*s^3 - 2*mu_p`.
-pub fn poly_to_text(p: &Poly) -> String {
+/// Writes the terms of `p` in display order, signs between them; each term's
+/// coefficient magnitude and factors are formatted by the callers' notation.
+fn render_terms(
+    p: &Poly,
+    coefficient: impl Fn(&Rational) -> String,
+    factor: impl Fn(Var, u32) -> String,
+    product: &str,
+) -> String {
     if p.is_zero() {
         return "0".into();
     }
     let mut out = String::new();
     for (i, (factors, c)) in p.terms_for_display().into_iter().enumerate() {
-        let negative = c.signum() < 0;
-        match (i, negative) {
-            (0, true) => out.push('-'),
-            (0, false) => {}
-            (_, true) => out.push_str(" - "),
-            (_, false) => out.push_str(" + "),
-        }
+        out.push_str(match (i, c.signum() < 0) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        });
         let magnitude = c.abs();
         let mut parts: Vec<String> = Vec::new();
         if !magnitude.is_one() || factors.is_empty() {
-            parts.push(magnitude.to_string());
+            parts.push(coefficient(&magnitude));
         }
-        for (v, e) in factors {
-            parts.push(if e == 1 { v.name().to_owned() } else { format!("{}^{e}", v.name()) });
-        }
-        out.push_str(&parts.join("*"));
+        parts.extend(factors.into_iter().map(|(v, e)| factor(v, e)));
+        out.push_str(&parts.join(product));
     }
     out
+}
+
+/// Plain-text form of a polynomial, e.g. `j*s^4 + mu*w*s^3 - 2*mu_p`.
+pub fn poly_to_text(p: &Poly) -> String {
+    render_terms(
+        p,
+        Rational::to_string,
+        |v, e| if e == 1 { v.name().to_owned() } else { format!("{}^{e}", v.name()) },
+        "*",
+    )
 }
 
 fn needs_parens(p: &Poly) -> bool {
@@ -165,30 +178,15 @@ impl SymbolTable {
 
     /// LaTeX for a polynomial.
     pub fn poly(&self, p: &Poly) -> String {
-        if p.is_zero() {
-            return "0".into();
-        }
-        let mut out = String::new();
-        for (i, (factors, c)) in p.terms_for_display().into_iter().enumerate() {
-            let negative = c.signum() < 0;
-            match (i, negative) {
-                (0, true) => out.push('-'),
-                (0, false) => {}
-                (_, true) => out.push_str(" - "),
-                (_, false) => out.push_str(" + "),
-            }
-            let magnitude = c.abs();
-            let mut parts: Vec<String> = Vec::new();
-            if !magnitude.is_one() || factors.is_empty() {
-                parts.push(rational_latex(&magnitude));
-            }
-            for (v, e) in factors {
+        render_terms(
+            p,
+            rational_latex,
+            |v, e| {
                 let sym = self.var(v);
-                parts.push(if e == 1 { sym } else { format!("{{{sym}}}^{{{e}}}") });
-            }
-            out.push_str(&parts.join(" "));
-        }
-        out
+                if e == 1 { sym } else { format!("{{{sym}}}^{{{e}}}") }
+            },
+            " ",
+        )
     }
 
     /// LaTeX for a rational function.

@@ -47,6 +47,16 @@ const PARAMETERS: &[(&str, VehicleKey)] = &[
     ("b", VehicleKey::SemiWheelbase),
 ];
 
+/// The vehicle-file keys a group is made of, for messages.
+fn file_keys(g: &raildyn::Group) -> String {
+    g.value
+        .variables()
+        .iter()
+        .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The prepared, symbolic side of an analysis of one kind of model.
 pub struct Analyzer {
     model: Model,
@@ -244,14 +254,7 @@ impl Analyzer {
 
     /// Names the groups that span the widest range, with their file keys (for error messages).
     fn conditioning_hint(&self, b: &Bindings) -> String {
-        let keys_of = |g: &raildyn::Group| -> String {
-            g.value
-                .variables()
-                .iter()
-                .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
+        let keys_of = file_keys;
         let sized: Vec<(&raildyn::Group, f64)> = self
             .model
             .groups
@@ -293,14 +296,7 @@ impl Analyzer {
             b.insert("V0".into(), reference);
         }
         for g in &self.model.groups {
-            let keys = || -> String {
-                g.value
-                    .variables()
-                    .iter()
-                    .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            };
+            let keys = || file_keys(g);
             let x = evaluate(&g.value, &b).map_err(|e| {
                 format!(
                     "the non-dimensional group {} = {} cannot be evaluated ({e}); check {}",
@@ -316,19 +312,14 @@ impl Analyzer {
             // Tiny groups are legitimate (ε̄₂ → 0 as R → ∞); huge ones overflow the characteristic polynomial.
             let usable = x.is_finite() && x.abs() < 1e100;
             if !usable {
-                let keys: Vec<&str> = g
-                    .value
-                    .variables()
-                    .iter()
-                    .filter_map(|v| PARAMETERS.iter().find(|(p, _)| *p == v.name()).map(|(_, k)| k.name()))
-                    .collect();
+                let keys = file_keys(g);
                 return Err(format!(
                     "the non-dimensional group {} = {} evaluates to {} for this vehicle, outside what the analysis \
                      can handle; check {}",
                     g.name,
                     g.value,
                     sig(x, 4),
-                    keys.join(", ")
+                    keys
                 ));
             }
         }
