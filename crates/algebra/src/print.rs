@@ -81,8 +81,8 @@ pub fn ratfunc_to_text(r: &RatFunc) -> String {
 /// Explicit entries win; other names follow a rule: a Greek letter's name
 /// becomes the letter (`alpha` → `\alpha`, `eps` → `\varepsilon`), trailing
 /// digits become a subscript (`eps1` → `\varepsilon_{1}`), and the suffixes
-/// `_p` (prime), `b` (bar), `bb` (double bar), `s` (star, after digits) and
-/// `bar` decorate the symbol (`mu_p` → `\mu'`, `eps2bb` → `\bar{\bar{\varepsilon}}_{2}`).
+/// `_p` (prime), `b` (bar), `bb` (double bar), `d` and `dd` (time derivatives,
+/// after digits), `s` (star, after digits) and `bar` decorate the symbol (`mu_p` → `\mu'`, `eps2bb` → `\bar{\bar{\varepsilon}}_{2}`).
 #[derive(Clone, Debug, Default)]
 pub struct SymbolTable {
     entries: BTreeMap<String, String>,
@@ -158,6 +158,8 @@ impl SymbolTable {
         let mut symbol = match decoration {
             "b" => format!("\\bar{{{letter}}}"),
             "bb" => format!("\\bar{{\\bar{{{letter}}}}}"),
+            "d" => format!("\\dot{{{letter}}}"),
+            "dd" => format!("\\ddot{{{letter}}}"),
             _ => letter,
         };
         if prime {
@@ -225,5 +227,8 @@ mod tests {
         assert_eq!(t.latex("mubar"), "\\bar{\\mu}");
         assert_eq!(t.latex("j"), "j");
         assert_eq!(t.latex("V0"), "V_{0}");
+        assert_eq!(t.latex("q1d"), "\\dot{q}_{1}");
+        assert_eq!(t.latex("phi2dd"), "\\ddot{\\phi}_{2}");
+        assert_eq!(t.latex("d1"), "d_{1}");
     }
 }
