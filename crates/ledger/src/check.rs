@@ -565,9 +565,21 @@ fn check_value(ctx: &Context, claim: &Claim) -> Result<ClaimResult, String> {
             if is_group {
                 b.remove(quantity);
             }
-            let value = e.eval_f64(&|v: Var| b.get(v.name()).copied()).map_err(|e| format!("{}: {e}", claim.id))?;
-            r.checks.push(format!("printed intermediates through the printed formula {} ({})", f.id, rhs_text(f)));
-            Some(value)
+            // Only a formula that uses some printed intermediate gives a second, independent value.
+            let printed_keys = if model == "bogie" { &ctx.bogie.printed } else { &ctx.wheelset.printed };
+            let uses_printed = e.variables().iter().any(|v| printed_keys.iter().any(|k| k == v.name()));
+            if uses_printed {
+                let value = e.eval_f64(&|v: Var| b.get(v.name()).copied()).map_err(|e| format!("{}: {e}", claim.id))?;
+                r.checks.push(format!("printed intermediates through the printed formula {} ({})", f.id, rhs_text(f)));
+                Some(value)
+            } else {
+                r.checks.push(format!(
+                    "the printed formula {} ({}) uses raw data only: no second value",
+                    f.id,
+                    rhs_text(f)
+                ));
+                None
+            }
         } else if is_group {
             // The printed group is itself a printed intermediate: comparing it with itself proves nothing.
             None

@@ -27,6 +27,8 @@ pub struct Example {
     pub raw_coned: Bindings,
     /// Printed intermediates, coned wheels.
     pub intermediates_coned: Bindings,
+    /// The symbols the paper prints intermediate values for.
+    pub printed: Vec<String>,
 }
 
 fn coned(spec: &VehicleSpec) -> Result<VehicleSpec, String> {
@@ -65,7 +67,14 @@ pub fn example(
         intermediates_coned.insert("eps1s".into(), intermediates["eps1"]);
         intermediates_coned.insert("eps2s".into(), intermediates["eps2"]);
     }
-    Ok(Example { model, raw, intermediates, raw_coned, intermediates_coned })
+    Ok(Example {
+        model,
+        raw,
+        intermediates,
+        raw_coned,
+        intermediates_coned,
+        printed: printed.keys().cloned().collect(),
+    })
 }
 
 fn eval(symbolic: &Symbolic, name: &str, b: &Bindings, extra: &[(&str, f64)]) -> Result<f64, String> {
