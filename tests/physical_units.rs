@@ -249,28 +249,7 @@ fn si_and_imperial_paper_wheelset_agree() {
     }
 }
 
-/// SplitMix64: small, deterministic, dependency-free.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[lo, hi)`.
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    /// The paper's value times a factor in `[0.5, 1.5)`.
-    fn around(&mut self, value: f64) -> f64 {
-        value * self.uniform(0.5, 1.5)
-    }
-}
+use railstab_tests::Rng;
 
 /// Vehicle `index` of the random set, as the text of a vehicle file. Values are drawn in
 /// the paper's imperial units and converted for the SI vehicles.

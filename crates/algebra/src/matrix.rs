@@ -43,86 +43,44 @@ pub trait Ring: Clone + PartialEq {
     fn div_exact(&self, other: &Self) -> Result<Self, AlgebraError>;
 }
 
-impl Ring for Poly {
-    fn zero() -> Self {
-        Poly::zero()
-    }
-    fn one() -> Self {
-        Poly::int(1)
-    }
-    fn is_zero(&self) -> bool {
-        Poly::is_zero(self)
-    }
-    fn add(&self, o: &Self) -> Self {
-        self + o
-    }
-    fn sub(&self, o: &Self) -> Self {
-        self - o
-    }
-    fn mul(&self, o: &Self) -> Self {
-        self * o
-    }
-    fn neg(&self) -> Self {
-        -self
-    }
-    fn div_exact(&self, o: &Self) -> Result<Self, AlgebraError> {
-        Poly::div_exact(self, o)
-    }
+/// The ring operations through the types' own operators; only the constants and the
+/// exact division differ.
+macro_rules! ring_by_operators {
+    ($t:ty, $zero:expr, $one:expr, $div:expr) => {
+        impl Ring for $t {
+            fn zero() -> Self {
+                $zero
+            }
+            fn one() -> Self {
+                $one
+            }
+            fn is_zero(&self) -> bool {
+                <$t>::is_zero(self)
+            }
+            fn add(&self, o: &Self) -> Self {
+                self + o
+            }
+            fn sub(&self, o: &Self) -> Self {
+                self - o
+            }
+            fn mul(&self, o: &Self) -> Self {
+                self * o
+            }
+            fn neg(&self) -> Self {
+                -self
+            }
+            fn div_exact(&self, o: &Self) -> Result<Self, AlgebraError> {
+                $div(self, o)
+            }
+        }
+    };
 }
 
-impl Ring for Rational {
-    fn zero() -> Self {
-        Rational::ZERO
-    }
-    fn one() -> Self {
-        Rational::ONE
-    }
-    fn is_zero(&self) -> bool {
-        Rational::is_zero(self)
-    }
-    fn add(&self, o: &Self) -> Self {
-        self + o
-    }
-    fn sub(&self, o: &Self) -> Self {
-        self - o
-    }
-    fn mul(&self, o: &Self) -> Self {
-        self * o
-    }
-    fn neg(&self) -> Self {
-        -self
-    }
-    fn div_exact(&self, o: &Self) -> Result<Self, AlgebraError> {
-        self.checked_div(o).ok_or(AlgebraError::DivisionByZero)
-    }
-}
-
-impl Ring for RatFunc {
-    fn zero() -> Self {
-        RatFunc::zero()
-    }
-    fn one() -> Self {
-        RatFunc::one()
-    }
-    fn is_zero(&self) -> bool {
-        RatFunc::is_zero(self)
-    }
-    fn add(&self, o: &Self) -> Self {
-        self + o
-    }
-    fn sub(&self, o: &Self) -> Self {
-        self - o
-    }
-    fn mul(&self, o: &Self) -> Self {
-        self * o
-    }
-    fn neg(&self) -> Self {
-        -self
-    }
-    fn div_exact(&self, o: &Self) -> Result<Self, AlgebraError> {
-        self.checked_div(o)
-    }
-}
+ring_by_operators!(Poly, Poly::zero(), Poly::int(1), Poly::div_exact);
+ring_by_operators!(Rational, Rational::ZERO, Rational::ONE, |a: &Rational, o: &Rational| a
+    .checked_div(o)
+    .ok_or(AlgebraError::DivisionByZero));
+ring_by_operators!(RatFunc, RatFunc::zero(), RatFunc::one(), RatFunc::checked_div);
 
 /// A dense `rows × cols` matrix, stored row by row.
 #[derive(Clone, PartialEq)]
