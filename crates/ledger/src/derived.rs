@@ -273,7 +273,7 @@ impl Symbolic {
     /// gravitational stiffness) and `F = ½ Σ (fγ² + f′γ′²) V` with `q₁ = lφ₁`, `q₂ = φ₂`,
     /// `d/dt = (V₀/l) d/dτ`, `V = V₀/w`, energies divided by `mV₀²` and `F` by `mV₀³/l`.
     fn fill_energies(&mut self) -> Result<(), ModelError> {
-        let m = &self.wheelset;
+        let m = self.wheelset.clone();
         let result = |name: &str| {
             m.derivation.result(name).cloned().ok_or_else(|| ModelError::Form(format!("no step result {name}")))
         };
@@ -309,6 +309,23 @@ impl Symbolic {
         self.put("energy.T", nondim(&t, &energy_scale)?);
         self.put("energy.V", nondim(&potential, &energy_scale)?);
         self.put("energy.F", nondim(&dissipation_function, &power_scale)?);
+        // Tractive force P and torque M that hold the wheelset in longitudinal and spin
+        // equilibrium against the contact forces, to second order: P balances the
+        // longitudinal resultant, in which the lateral creep forces (along the yawed axle)
+        // contribute −F_y q₂; M balances the moment of the longitudinal creep forces about
+        // the axle, Σ F_x r. Scales: P·V and M·(V/r₀) are powers, so P ÷ mV₀²/l and M ÷ mV₀².
+        let mut force = RatFunc::zero();
+        let mut torque = RatFunc::zero();
+        for wheel in ["A", "B"] {
+            let (g, gp) = (result(&format!("gamma_{wheel}"))?, result(&format!("gamma_p_{wheel}"))?);
+            let (fx, fy) = (-&(&sym("f") * &g), -&(&sym("f_p") * &gp));
+            force = &force - &(&fx - &(&fy * &sym("q2")));
+            let radius = &sym("r0") + &result(&format!("r_{wheel} - r0"))?;
+            torque = &torque + &(&fx * &radius);
+        }
+        let force_scale = energy_scale.checked_div(&l).map_err(|e| err("energies", e))?;
+        self.put("energy.P", nondim(&force, &force_scale)?);
+        self.put("energy.M", nondim(&torque, &energy_scale)?);
         Ok(())
     }
 
