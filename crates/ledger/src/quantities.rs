@@ -186,7 +186,7 @@ pub fn slips(base: &Bindings, printed_conicity: Option<f64>) -> Vec<Slip> {
         (2.0, "a factor 2 too many"),
         (0.5, "a factor 2 dropped"),
         (l / r0, "a factor l/r₀ too many"),
-        (r0 / l, "a factor l/r₀ dropped (α read as λ)"),
+        (r0 / l, "a factor l/r₀ dropped"),
     ];
     for g in ["alpha", "mu", "mu_p", "j", "jbar", "gamma", "mubar", "eps1", "eps2", "eps2b", "eps2bb", "eps1s", "eps2s"]
     {
@@ -198,7 +198,9 @@ pub fn slips(base: &Bindings, printed_conicity: Option<f64>) -> Vec<Slip> {
                 let t = b["eps2"] + b["eps2b"];
                 b.insert("eps2bb".into(), t);
             }
-            out.push(Slip { description: format!("{g} with {why}"), bindings: b, approximate: false });
+            // For α = λl/r₀, dropping l/r₀ means the conicity λ was used for α.
+            let reading = if g == "alpha" && f == r0 / l { " (α read as λ)" } else { "" };
+            out.push(Slip { description: format!("{g} with {why}{reading}"), bindings: b, approximate: false });
         }
     }
     for (from, to) in [("eps2bb", "eps2"), ("eps2bb", "eps2b"), ("eps1s", "eps1"), ("eps2s", "eps2")] {

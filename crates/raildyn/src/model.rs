@@ -75,13 +75,13 @@ impl Coordinates {
     }
 
     /// `d/dt e` for `e` depending on `q` and `q̇` (chain rule).
-    fn time_derivative(&self, e: &RatFunc) -> Result<RatFunc, ModelError> {
+    fn time_derivative(&self, e: &RatFunc) -> RatFunc {
         let mut out = RatFunc::zero();
         for i in 0..2 {
             out = &out + &(&e.derivative(self.q[i]) * &RatFunc::from_poly(Poly::var(self.qd[i])));
             out = &out + &(&e.derivative(self.qd[i]) * &RatFunc::from_poly(Poly::var(self.qdd[i])));
         }
-        Ok(out)
+        out
     }
 }
 
@@ -210,8 +210,8 @@ fn rail_forces(
             // Body-fixed contact point (a, c) in world axes, linearised: (Vt + a − c·q₂, q₁ + a·q₂ + c).
             let x = &ws.offset - &(&c * &q2);
             let y = &lateral + &c;
-            let x_rate = &v + &coordinates.time_derivative(&x)?;
-            let y_rate = coordinates.time_derivative(&y)?;
+            let x_rate = &v + &coordinates.time_derivative(&x);
+            let y_rate = coordinates.time_derivative(&y);
             // Wheel spins at V/r₀ with rolling radius r₀ ± λ y; its rolling velocity points along the yawed wheel.
             let sign = if side == "A" { int(1) } else { int(-1) };
             let radius = &r0 + &(&sign * &(lambda * &lateral));
@@ -292,7 +292,7 @@ fn lagrange(
     let mut equations = [RatFunc::zero(), RatFunc::zero()];
     for i in 0..2 {
         let momentum = kinetic.derivative(coordinates.qd[i]);
-        let lhs = &(&coordinates.time_derivative(&momentum)? + &dissipation.derivative(coordinates.qd[i]))
+        let lhs = &(&coordinates.time_derivative(&momentum) + &dissipation.derivative(coordinates.qd[i]))
             + &potential.derivative(coordinates.q[i]);
         equations[i] = &lhs - &rail[i];
         suspension_lhs.push((format!("lhs{}", i + 1), lhs));
