@@ -20,6 +20,8 @@
 //!   mode's share per body, for any [`SpeedDependentSystem`] ([`modal_sweep`], [`body_shares`]);
 //! * **Time integration** — fixed-step RK4 ([`rk4`]) and adaptive
 //!   Dormand–Prince 5(4) ([`dopri5`]);
+//! * **Vector fields** — `x' = f(x, p)` with exact derivatives and switching surfaces
+//!   ([`VectorField`]), the interface of the periodic-orbit machinery;
 //! * **The bridge from exact algebra** — the coefficient matrices of a polynomial
 //!   matrix of the `algebra` crate with its symbols bound ([`coefficient_matrices`]).
 //!
@@ -69,6 +71,7 @@ mod modal;
 mod poly_bridge;
 mod state;
 mod tracking;
+mod vector_field;
 
 pub use critical::{
     Crossing, CrossingDirection, ScanOptions, ScanResolution, StabilityScan, StabilityVerdict, scan_stability,
@@ -87,6 +90,7 @@ pub use modal::{
 pub use poly_bridge::coefficient_matrices;
 pub use state::{PolynomialMatrix, SecondOrderSystem, companion_matrix};
 pub use tracking::optimal_assignment;
+pub use vector_field::VectorField;
 
 /// Re-exported so callers need not depend on the exact versions.
 pub use nalgebra::{DMatrix, DVector};
