@@ -637,7 +637,7 @@ fn segment_midpoints(roots: &[f64]) -> impl Iterator<Item = f64> + '_ {
 /// `(b, f(b))`, optionally starting from an interior `guess`. Stops when the
 /// bracket half-width is below `2ε|x| + tolerance(x)/2`; returns the best
 /// point and the final bracket.
-fn brent<G, T>(
+pub(crate) fn brent<G, T>(
     mut f: G,
     (mut a, mut fa): (f64, f64),
     (mut b, mut fb): (f64, f64),

@@ -70,6 +70,34 @@ pub enum NumericError {
         /// Why it stopped.
         reason: &'static str,
     },
+    /// Newton's method (shooting for a periodic orbit, a continuation corrector) did not meet
+    /// its convergence criteria within its iteration budget.
+    NewtonDidNotConverge {
+        /// Which iteration, e.g. `"periodic-orbit shooting"`.
+        what: &'static str,
+        /// Iterations performed.
+        iterations: usize,
+        /// The residual's max-norm at the last iterate.
+        residual: f64,
+    },
+    /// A Newton or bordered linear system is singular to working precision.
+    SingularJacobian {
+        /// Which system, e.g. `"shooting Jacobian"`.
+        what: &'static str,
+    },
+    /// Shooting found no periodic orbit but (the neighbourhood of) an equilibrium: `f(x₀)`
+    /// vanished, or the period left `(0, ∞)`.
+    DegenerateOrbit {
+        /// What degenerated.
+        reason: &'static str,
+    },
+    /// Continuation of a branch could not go on (the step size fell below its minimum).
+    ContinuationFailed {
+        /// The parameter value reached.
+        parameter: f64,
+        /// Why it stopped.
+        reason: &'static str,
+    },
 }
 
 impl fmt::Display for NumericError {
@@ -96,6 +124,14 @@ impl fmt::Display for NumericError {
             Self::InvalidArgument { what, reason } => write!(f, "invalid {what}: {reason}"),
             Self::IntegrationFailed { time, reason } => {
                 write!(f, "time integration stopped at t = {time}: {reason}")
+            }
+            Self::NewtonDidNotConverge { what, iterations, residual } => {
+                write!(f, "{what} did not converge in {iterations} Newton iterations (residual {residual:e})")
+            }
+            Self::SingularJacobian { what } => write!(f, "the {what} is singular to working precision"),
+            Self::DegenerateOrbit { reason } => write!(f, "no periodic orbit found: {reason}"),
+            Self::ContinuationFailed { parameter, reason } => {
+                write!(f, "continuation stopped at parameter {parameter}: {reason}")
             }
         }
     }

@@ -170,9 +170,230 @@ const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
 /// Step-size controller constants: safety factor and growth limits.
-const SAFETY: f64 = 0.9;
-const MIN_FACTOR: f64 = 0.2;
-const MAX_FACTOR: f64 = 10.0;
+pub(crate) const SAFETY: f64 = 0.9;
+pub(crate) const MIN_FACTOR: f64 = 0.2;
+pub(crate) const MAX_FACTOR: f64 = 10.0;
+
+// Dense-output weights of the fourth-order continuous extension (Hairer, Nørsett & Wanner,
+// *Solving ODEs I*, §II.6, and their code DOPRI5's CONTD5):
+// x(t + θh) ≈ x + θ(Δ + (1 − θ)(hk₁ − Δ + θ(Δ − hk₇ − (hk₁ − Δ) + (1 − θ) h Σ dᵢkᵢ))), Δ = x₊ − x.
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// The right-hand side `y' = g(t, y)` as the Dormand–Prince core calls it: writes `g` into its
+/// third argument, or reports why it cannot (a non-finite or mis-sized derivative).
+pub(crate) trait RightHandSide {
+    fn call(&mut self, t: f64, y: &[f64], out: &mut [f64]) -> Result<()>;
+}
+
+impl<G: FnMut(f64, &[f64], &mut [f64]) -> Result<()>> RightHandSide for G {
+    fn call(&mut self, t: f64, y: &[f64], out: &mut [f64]) -> Result<()> {
+        self(t, y, out)
+    }
+}
+
+/// The one Dormand–Prince 5(4) step of the crate, on flat slices without allocation:
+/// [`dopri5`] and the event-located flows of `flow.rs` both step with it.
+///
+/// Protocol: `stages[0]` holds `g(t, y)` before [`Dopri5Core::attempt`]; an attempt fills the other
+/// stages and `y_new` (`stages[6] = g(t + h, y_new)`, first same as last); [`Dopri5Core::accept`]
+/// makes that the next step's first stage.
+pub(crate) struct Dopri5Core {
+    pub(crate) stages: [Vec<f64>; 7],
+    pub(crate) y_new: Vec<f64>,
+    scratch: Vec<f64>,
+    pub(crate) evaluations: usize,
+}
+
+impl Dopri5Core {
+    pub(crate) fn new(dimension: usize) -> Self {
+        Self {
+            stages: std::array::from_fn(|_| vec![0.0; dimension]),
+            y_new: vec![0.0; dimension],
+            scratch: vec![0.0; dimension],
+            evaluations: 0,
+        }
+    }
+
+    /// Evaluates the first stage `g(t, y)`.
+    pub(crate) fn start<R: RightHandSide>(&mut self, rhs: &mut R, t: f64, y: &[f64]) -> Result<()> {
+        self.evaluations += 1;
+        rhs.call(t, y, &mut self.stages[0])
+    }
+
+    /// One step of size `h` from `(t, y)` ending at `t_new` (`t + h` up to rounding).
+    pub(crate) fn attempt<R: RightHandSide>(
+        &mut self,
+        rhs: &mut R,
+        t: f64,
+        y: &[f64],
+        h: f64,
+        t_new: f64,
+    ) -> Result<()> {
+        let n = y.len();
+        let [k1, k2, k3, k4, k5, k6, k7] = &mut self.stages;
+        let s = &mut self.scratch;
+        // The grouping of every sum below is that of the original vector formulation, so that
+        // `dopri5` gives bit-identical results.
+        for i in 0..n {
+            s[i] = y[i] + k1[i] * (h * A21);
+        }
+        rhs.call(t + C2 * h, s, k2)?;
+        for i in 0..n {
+            s[i] = y[i] + (k1[i] * A31 + k2[i] * A32) * h;
+        }
+        rhs.call(t + C3 * h, s, k3)?;
+        for i in 0..n {
+            s[i] = y[i] + (k1[i] * A41 + k2[i] * A42 + k3[i] * A43) * h;
+        }
+        rhs.call(t + C4 * h, s, k4)?;
+        for i in 0..n {
+            s[i] = y[i] + (k1[i] * A51 + k2[i] * A52 + k3[i] * A53 + k4[i] * A54) * h;
+        }
+        rhs.call(t + C5 * h, s, k5)?;
+        for i in 0..n {
+            s[i] = y[i] + (k1[i] * A61 + k2[i] * A62 + k3[i] * A63 + k4[i] * A64 + k5[i] * A65) * h;
+        }
+        rhs.call(t + h, s, k6)?;
+        for i in 0..n {
+            self.y_new[i] = y[i] + (k1[i] * B1 + k3[i] * B3 + k4[i] * B4 + k5[i] * B5 + k6[i] * B6) * h;
+        }
+        rhs.call(t_new, &self.y_new, k7)?;
+        self.evaluations += 6;
+        Ok(())
+    }
+
+    /// The embedded error estimate of the last attempt in the scaled RMS norm, per component
+    /// scale `atol + rtol · max(|yᵢ|, |y_newᵢ|)`, taken over each range of `groups` separately
+    /// and maximised (so that a small group, the state, is not drowned by a large one, its
+    /// sensitivities).
+    pub(crate) fn error_norm(&self, y: &[f64], h: f64, rtol: f64, atol: f64, groups: &[std::ops::Range<usize>]) -> f64 {
+        let [k1, _, k3, k4, k5, k6, k7] = &self.stages;
+        groups
+            .iter()
+            .filter(|range| !range.is_empty())
+            .map(|range| {
+                let sum: f64 = range
+                    .clone()
+                    .map(|i| {
+                        let error = (k1[i] * E1 + k3[i] * E3 + k4[i] * E4 + k5[i] * E5 + k6[i] * E6 + k7[i] * E7) * h;
+                        let scale = atol + rtol * y[i].abs().max(self.y_new[i].abs());
+                        (error / scale).powi(2)
+                    })
+                    .sum();
+                (sum / range.len() as f64).sqrt()
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// Makes the last attempt's end the start of the next step (first same as last).
+    pub(crate) fn accept(&mut self, y: &mut [f64]) {
+        y.copy_from_slice(&self.y_new);
+        self.stages.swap(0, 6);
+    }
+
+    /// The continuous extension of the last attempt at `t + θh` (θ ∈ [0, 1]) for the
+    /// components `range`, written into `out` (length `range.len()`). Exact at θ = 0 and 1,
+    /// fourth order in between, and its θ-derivative is `h g` at both ends.
+    pub(crate) fn dense(&self, y: &[f64], h: f64, theta: f64, range: std::ops::Range<usize>, out: &mut [f64]) {
+        let [k1, _, k3, k4, k5, k6, k7] = &self.stages;
+        let eta = 1.0 - theta;
+        for (o, i) in out.iter_mut().zip(range) {
+            let (r2, r3, r4, r5) = self.dense_coefficients(y, h, i, k1, k3, k4, k5, k6, k7);
+            *o = y[i] + theta * (r2 + eta * (r3 + theta * (r4 + eta * r5)));
+        }
+    }
+
+    /// `d/dθ` of the continuous extension of component `i` at θ.
+    pub(crate) fn dense_derivative(&self, y: &[f64], h: f64, theta: f64, i: usize) -> f64 {
+        let [k1, _, k3, k4, k5, k6, k7] = &self.stages;
+        let (r2, r3, r4, r5) = self.dense_coefficients(y, h, i, k1, k3, k4, k5, k6, k7);
+        // y = r1 + θ r2 + θη r3 + θ²η r4 + θ²η² r5, η = 1 − θ.
+        let eta = 1.0 - theta;
+        r2 + (eta - theta) * r3 + (2.0 * theta * eta - theta * theta) * r4 + 2.0 * theta * eta * (eta - theta) * r5
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn dense_coefficients(
+        &self,
+        y: &[f64],
+        h: f64,
+        i: usize,
+        k1: &[f64],
+        k3: &[f64],
+        k4: &[f64],
+        k5: &[f64],
+        k6: &[f64],
+        k7: &[f64],
+    ) -> (f64, f64, f64, f64) {
+        let r2 = self.y_new[i] - y[i];
+        let r3 = h * k1[i] - r2;
+        let r4 = r2 - h * k7[i] - r3;
+        let r5 = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        (r2, r3, r4, r5)
+    }
+
+    /// Hairer's starting-step heuristic (Solving ODEs I, §II.4): balance an explicit-Euler
+    /// estimate against the size of the second derivative. Needs `stages[0] = g(t, y)`.
+    pub(crate) fn initial_step<R: RightHandSide>(
+        &mut self,
+        rhs: &mut R,
+        t: f64,
+        y: &[f64],
+        rtol: f64,
+        atol: f64,
+        groups: &[std::ops::Range<usize>],
+    ) -> Result<f64> {
+        let rms = |v: &[f64]| -> f64 {
+            groups
+                .iter()
+                .filter(|range| !range.is_empty())
+                .map(|range| {
+                    let sum: f64 = range.clone().map(|i| (v[i] / (atol + rtol * y[i].abs())).powi(2)).sum();
+                    (sum / range.len() as f64).sqrt()
+                })
+                .fold(0.0, f64::max)
+        };
+        let d0 = rms(y);
+        let d1 = rms(&self.stages[0]);
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let [k1, k2, ..] = &mut self.stages;
+        for (s, (yi, ki)) in self.scratch.iter_mut().zip(y.iter().zip(k1.iter())) {
+            *s = yi + ki * h0;
+        }
+        self.evaluations += 1;
+        rhs.call(t + h0, &self.scratch, k2)?;
+        for (s, (a, b)) in self.scratch.iter_mut().zip(k2.iter().zip(k1.iter())) {
+            *s = a - b;
+        }
+        let d2 = rms(&self.scratch) / h0;
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        Ok((100.0 * h0).min(h1))
+    }
+}
+
+/// Validates Dormand–Prince settings; returns the largest step for an interval of `span`.
+pub(crate) fn validate_options(options: &Dopri5Options, span: f64) -> Result<f64> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    if !(positive(options.rtol) && options.atol.is_finite() && options.atol >= 0.0) {
+        return Err(NumericError::InvalidArgument {
+            what: "DOPRI5 tolerances",
+            reason: "rtol must be positive and atol non-negative, both finite",
+        });
+    }
+    let max_step = options.max_step.unwrap_or(span);
+    if !positive(max_step) || options.initial_step.is_some_and(|h| !positive(h)) {
+        return Err(NumericError::InvalidArgument {
+            what: "DOPRI5 step limits",
+            reason: "initial_step and max_step must be positive and finite",
+        });
+    }
+    Ok(max_step)
+}
 
 /// Adaptive Dormand–Prince 5(4) from `x(t₀) = x0` to `t_end`, sampled at
 /// every accepted step (the last sample is exactly at `t_end`).
@@ -186,53 +407,37 @@ where
     F: Fn(f64, &DVector<f64>) -> DVector<f64>,
 {
     validate_span(t0, t_end, x0)?;
-    let positive = |v: f64| v.is_finite() && v > 0.0;
-    if !(positive(options.rtol) && options.atol.is_finite() && options.atol >= 0.0) {
-        return Err(NumericError::InvalidArgument {
-            what: "DOPRI5 tolerances",
-            reason: "rtol must be positive and atol non-negative, both finite",
-        });
-    }
-    let max_step = options.max_step.unwrap_or(t_end - t0);
-    if !positive(max_step) || options.initial_step.is_some_and(|h| !positive(h)) {
-        return Err(NumericError::InvalidArgument {
-            what: "DOPRI5 step limits",
-            reason: "initial_step and max_step must be positive and finite",
-        });
-    }
-
+    let max_step = validate_options(options, t_end - t0)?;
     let n = x0.len();
-    let mut evaluations = 0;
-    let mut rejected_steps = 0;
-    let scaled_rms = |v: &DVector<f64>, x: &DVector<f64>, y: &DVector<f64>| -> f64 {
-        if n == 0 {
-            return 0.0;
-        }
-        let sum: f64 = (0..n)
-            .map(|i| {
-                let scale = options.atol + options.rtol * x[i].abs().max(y[i].abs());
-                (v[i] / scale).powi(2)
-            })
-            .sum();
-        (sum / n as f64).sqrt()
+    let whole = 0..n;
+    let groups = std::slice::from_ref(&whole);
+    let mut rhs = |t: f64, y: &[f64], out: &mut [f64]| -> Result<()> {
+        let mut unused = 0;
+        let dx = evaluate(&f, t, &DVector::from_column_slice(y), n, &mut unused)?;
+        out.copy_from_slice(dx.as_slice());
+        Ok(())
     };
-
+    let mut core = Dopri5Core::new(n);
     let mut t = t0;
-    let mut x = x0.clone();
-    let mut k1 = evaluate(&f, t, &x, n, &mut evaluations)?;
+    let mut x = x0.as_slice().to_vec();
+    core.start(&mut rhs, t, &x)?;
     let mut h = match options.initial_step {
         Some(h) => h,
-        None => initial_step(&f, t, &x, &k1, &scaled_rms, n, &mut evaluations)?,
+        None => core.initial_step(&mut rhs, t, &x, options.rtol, options.atol, groups)?,
     }
     .min(max_step)
     .min(t_end - t0);
 
     let mut times = vec![t0];
     let mut states = vec![x0.clone()];
+    let mut rejected_steps = 0;
     let mut last_rejected = false;
+    let done = |times: Vec<f64>, states: Vec<DVector<f64>>, core: &Dopri5Core, rejected_steps| {
+        Ok(Trajectory { times, states, evaluations: core.evaluations, rejected_steps })
+    };
     for _ in 0..options.max_steps {
         if t >= t_end {
-            return Ok(Trajectory { times, states, evaluations, rejected_steps });
+            return done(times, states, &core, rejected_steps);
         }
         // Land exactly on t_end rather than overshooting it; stretch the
         // step by up to 1 % rather than leave a sliver for a final step.
@@ -243,24 +448,9 @@ where
         if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
             return Err(NumericError::IntegrationFailed { time: t, reason: "step size underflow" });
         }
-
-        let k2 = evaluate(&f, t + C2 * h, &(&x + &k1 * (h * A21)), n, &mut evaluations)?;
-        let k3 = evaluate(&f, t + C3 * h, &(&x + (&k1 * A31 + &k2 * A32) * h), n, &mut evaluations)?;
-        let k4 = evaluate(&f, t + C4 * h, &(&x + (&k1 * A41 + &k2 * A42 + &k3 * A43) * h), n, &mut evaluations)?;
-        let k5 =
-            evaluate(&f, t + C5 * h, &(&x + (&k1 * A51 + &k2 * A52 + &k3 * A53 + &k4 * A54) * h), n, &mut evaluations)?;
-        let k6 = evaluate(
-            &f,
-            t + h,
-            &(&x + (&k1 * A61 + &k2 * A62 + &k3 * A63 + &k4 * A64 + &k5 * A65) * h),
-            n,
-            &mut evaluations,
-        )?;
-        let x_new = &x + (&k1 * B1 + &k3 * B3 + &k4 * B4 + &k5 * B5 + &k6 * B6) * h;
         let t_new = if final_step { t_end } else { t + h };
-        let k7 = evaluate(&f, t_new, &x_new, n, &mut evaluations)?;
-        let error = (&k1 * E1 + &k3 * E3 + &k4 * E4 + &k5 * E5 + &k6 * E6 + &k7 * E7) * h;
-        let error_norm = scaled_rms(&error, &x, &x_new);
+        core.attempt(&mut rhs, t, &x, h, t_new)?;
+        let error_norm = core.error_norm(&x, h, options.rtol, options.atol, groups);
 
         // Elementary controller h ← h · (1/err)^{1/5}, never growing right
         // after a rejection.
@@ -268,10 +458,9 @@ where
         factor = factor.clamp(MIN_FACTOR, if last_rejected { 1.0 } else { MAX_FACTOR });
         if error_norm <= 1.0 {
             t = t_new;
-            x = x_new;
-            k1 = k7; // first same as last
+            core.accept(&mut x);
             times.push(t);
-            states.push(x.clone());
+            states.push(DVector::from_column_slice(&x));
             last_rejected = false;
         } else {
             rejected_steps += 1;
@@ -280,32 +469,7 @@ where
         h = (h * factor).min(max_step);
     }
     if t >= t_end {
-        return Ok(Trajectory { times, states, evaluations, rejected_steps });
+        return done(times, states, &core, rejected_steps);
     }
     Err(NumericError::IntegrationFailed { time: t, reason: "step budget (max_steps) exhausted" })
-}
-
-/// Hairer's starting-step heuristic (Solving ODEs I, §II.4): balance an
-/// explicit-Euler estimate against the size of the second derivative.
-fn initial_step<F, N>(
-    f: &F,
-    t: f64,
-    x: &DVector<f64>,
-    dx: &DVector<f64>,
-    scaled_rms: &N,
-    n: usize,
-    evaluations: &mut usize,
-) -> Result<f64>
-where
-    F: Fn(f64, &DVector<f64>) -> DVector<f64>,
-    N: Fn(&DVector<f64>, &DVector<f64>, &DVector<f64>) -> f64,
-{
-    let d0 = scaled_rms(x, x, x);
-    let d1 = scaled_rms(dx, x, x);
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
-    let x1 = x + dx * h0;
-    let dx1 = evaluate(f, t + h0, &x1, n, evaluations)?;
-    let d2 = scaled_rms(&(dx1 - dx), x, x) / h0;
-    let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
-    Ok((100.0 * h0).min(h1))
 }

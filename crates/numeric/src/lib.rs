@@ -22,6 +22,13 @@
 //!   Dormand–Prince 5(4) ([`dopri5`]);
 //! * **Vector fields** — `x' = f(x, p)` with exact derivatives and switching surfaces
 //!   ([`VectorField`]), the interface of the periodic-orbit machinery;
+//! * **Flows with sensitivities and events** — `x(T)`, `Φ(T) = ∂x(T)/∂x₀`, `ξ(T) = ∂x(T)/∂p`
+//!   by Dormand–Prince with the variational equations, every switching surface located on the
+//!   continuous extension and stepped onto ([`flow`]); the plain flow under a time-dependent
+//!   parameter with a per-step observer, for ramps and envelopes ([`simulate`], [`StepView`]);
+//! * **Periodic orbits** — single shooting on `(x₀, T)` with a phase condition and the exact
+//!   Jacobian ([`find_periodic_orbit`]), Floquet multipliers by deflation of the flow direction
+//!   ([`floquet_multipliers`]);
 //! * **The bridge from exact algebra** — the coefficient matrices of a polynomial
 //!   matrix of the `algebra` crate with its symbols bound ([`coefficient_matrices`]).
 //!
@@ -63,12 +70,15 @@
 mod critical;
 mod eigen;
 mod error;
+mod floquet;
+mod flow;
 mod francis;
 mod integrate;
 mod interpolation;
 mod locus;
 mod modal;
 mod poly_bridge;
+mod shooting;
 mod state;
 mod tracking;
 mod vector_field;
@@ -81,6 +91,11 @@ pub use eigen::{
     spectral_abscissa,
 };
 pub use error::{NumericError, Result};
+pub use floquet::{FloquetMultipliers, floquet_multipliers};
+pub use flow::{
+    Extremum, Flow, FlowOptions, IntegrationStatistics, Simulation, StateRange, StepView, SwitchingEvent, flow,
+    simulate,
+};
 pub use integrate::{Dopri5Options, Trajectory, dopri5, linear, rk4};
 pub use locus::{RootLocus, damping_factor, root_locus};
 pub use modal::{
@@ -88,6 +103,7 @@ pub use modal::{
     modal_sweep,
 };
 pub use poly_bridge::coefficient_matrices;
+pub use shooting::{PeriodicOrbit, ShootingOptions, find_periodic_orbit};
 pub use state::{PolynomialMatrix, SecondOrderSystem, companion_matrix};
 pub use tracking::optimal_assignment;
 pub use vector_field::VectorField;

@@ -1,0 +1,512 @@
+//! The flow of a [`VectorField`] `x' = f(x, p)`, with its sensitivities and with event location
+//! on the switching surfaces.
+//!
+//! Owns two integrations, both stepped by the crate's one Dormand–Prince 5(4) step (shared with
+//! [`dopri5`](crate::dopri5)) with its fourth-order continuous extension:
+//!
+//! * [`flow`]: `x(T)` from `x(0) = x₀` at a fixed `p`, with the variational equations alongside,
+//!   `Φ' = f_x Φ`, `Φ(0) = I` and `ξ' = f_x ξ + f_p`, `ξ(0) = 0`, so that `Φ(T) = ∂x(T)/∂x₀` and
+//!   `ξ(T) = ∂x(T)/∂p` (both exact up to the integration error, no finite differences);
+//!   error control takes the state and the sensitivities as two groups and bounds each.
+//! * [`simulate`]: the plain flow of `x' = f(x, p(t))` under a time-dependent parameter (a slow
+//!   ramp, say), handing every accepted step to an observer ([`StepView`]: the step's ends, the
+//!   continuous extension in between, the extrema of a component inside it), which may stop it.
+//!
+//! Event location. After every accepted step the switching functions `σᵢ` are evaluated at its
+//! end; a sign change against the side the trajectory is on is a crossing. Its time is the root
+//! of `σᵢ(x̃(t))` on the continuous extension `x̃` (Brent's method, to 10⁻¹⁴ of the step), and the
+//! step is then *redone* from its start with the shortened length, so that it ends on the surface
+//! and no step ever integrates across a kink of `f_x`; the next step starts there. Since `f` is
+//! continuous across the surfaces (the contract of [`VectorField`]) the saltation matrix is the
+//! identity and `Φ`, `ξ` carry on unchanged. Of several crossings in one step the earliest is
+//! taken. Assumed: the trajectory crosses transversally; a tangency that enters and leaves a
+//! surface inside one step (no sign change at its ends) goes unseen — `max_step` bounds that.
+
+use std::ops::{ControlFlow, Range};
+
+use nalgebra::{DMatrix, DMatrixView, DMatrixViewMut, DVector};
+
+use crate::critical::brent;
+use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
+use crate::integrate::{
+    Dopri5Core, Dopri5Options, MAX_FACTOR, MIN_FACTOR, RightHandSide, SAFETY, Trajectory, validate_options,
+};
+use crate::vector_field::VectorField;
+
+/// Settings of [`flow`]: the integrator's (tolerances, step limits, step budget) and whether to
+/// keep the trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlowOptions {
+    /// Tolerances and step limits (default `rtol = 1e-10`, `atol = 1e-12`, 10⁶ steps).
+    pub integrator: Dopri5Options,
+    /// Keep the state at the start, at every accepted step and on every switching surface.
+    pub record_trajectory: bool,
+}
+
+impl Default for FlowOptions {
+    fn default() -> Self {
+        Self {
+            integrator: Dopri5Options { rtol: 1e-10, atol: 1e-12, max_steps: 1_000_000, ..Dopri5Options::default() },
+            record_trajectory: false,
+        }
+    }
+}
+
+/// A crossing of switching surface `surface` at `time`, on which a step ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwitchingEvent {
+    /// The time of the crossing.
+    pub time: f64,
+    /// The index `i` of the surface `σᵢ = 0`.
+    pub surface: usize,
+}
+
+/// Work done by an integration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct IntegrationStatistics {
+    /// Accepted steps (a step shortened onto a surface counts once).
+    pub steps: usize,
+    /// Steps rejected by error control.
+    pub rejected_steps: usize,
+    /// Right-hand-side evaluations (of the augmented system, for [`flow`]).
+    pub evaluations: usize,
+}
+
+/// The componentwise range of a trajectory, interior extrema included (located on the
+/// continuous extension where a component's derivative changes sign inside a step).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateRange {
+    /// `minₜ xᵢ(t)` for every component.
+    pub min: DVector<f64>,
+    /// `maxₜ xᵢ(t)` for every component.
+    pub max: DVector<f64>,
+}
+
+impl StateRange {
+    fn new(x: &[f64]) -> Self {
+        Self { min: DVector::from_column_slice(x), max: DVector::from_column_slice(x) }
+    }
+
+    fn include(&mut self, i: usize, value: f64) {
+        self.min[i] = self.min[i].min(value);
+        self.max[i] = self.max[i].max(value);
+    }
+
+    /// `maxₜ ‖x(t) − centre‖∞`, the max-norm amplitude about `centre`.
+    pub fn max_norm_about(&self, centre: &[f64]) -> f64 {
+        (0..self.min.len())
+            .map(|i| (self.max[i] - centre[i]).abs().max((self.min[i] - centre[i]).abs()))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The result of [`flow`] over `[0, T]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Flow {
+    /// `x(T)`.
+    pub state: DVector<f64>,
+    /// `Φ(T) = ∂x(T)/∂x₀` (the monodromy matrix when `x₀` lies on a periodic orbit of period `T`).
+    pub state_transition: DMatrix<f64>,
+    /// `ξ(T) = ∂x(T)/∂p`.
+    pub parameter_sensitivity: DVector<f64>,
+    /// `f(x(T), p)`.
+    pub derivative: DVector<f64>,
+    /// The range of `x(t)` over `[0, T]`.
+    pub range: StateRange,
+    /// Every crossing of a switching surface, in time order.
+    pub events: Vec<SwitchingEvent>,
+    /// The trajectory, if [`FlowOptions::record_trajectory`] was set.
+    pub trajectory: Option<Trajectory>,
+    /// Steps and evaluations.
+    pub statistics: IntegrationStatistics,
+}
+
+/// A local extremum of one component inside a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremum {
+    /// When it occurs.
+    pub time: f64,
+    /// The component's value there.
+    pub value: f64,
+    /// A maximum (`true`) or a minimum.
+    pub maximum: bool,
+}
+
+/// One accepted step `[t₀, t₁]` as an observer of [`simulate`] sees it.
+pub struct StepView<'a> {
+    core: &'a Dopri5Core,
+    start: &'a [f64],
+    t0: f64,
+    t1: f64,
+    h: f64,
+    event: Option<usize>,
+}
+
+impl StepView<'_> {
+    /// The step's start time `t₀`.
+    pub fn start_time(&self) -> f64 {
+        self.t0
+    }
+
+    /// The step's end time `t₁`.
+    pub fn end_time(&self) -> f64 {
+        self.t1
+    }
+
+    /// `x(t₀)`.
+    pub fn start_state(&self) -> &[f64] {
+        self.start
+    }
+
+    /// `x(t₁)`.
+    pub fn end_state(&self) -> &[f64] {
+        &self.core.y_new[..self.start.len()]
+    }
+
+    /// The surface the step ended on, if it was shortened onto one.
+    pub fn event(&self) -> Option<usize> {
+        self.event
+    }
+
+    /// The continuous extension `x̃(t)`, `t ∈ [t₀, t₁]` (clamped), written into `out`.
+    pub fn state_at(&self, t: f64, out: &mut [f64]) {
+        let theta = ((t - self.t0) / self.h).clamp(0.0, 1.0);
+        let n = self.start.len().min(out.len());
+        self.core.dense(self.start, self.h, theta, 0..n, &mut out[..n]);
+    }
+
+    /// The interior extremum of component `i` in this step: where the derivative of the
+    /// continuous extension changes sign between the ends (at most one per step is seen).
+    pub fn extremum(&self, i: usize) -> Option<Extremum> {
+        if i >= self.start.len() {
+            return None;
+        }
+        let (d0, d1) = (self.core.stages[0][i], self.core.stages[6][i]);
+        if (d0 * d1).is_nan() || d0 * d1 >= 0.0 {
+            return None;
+        }
+        let derivative = |theta: f64| Ok(self.core.dense_derivative(self.start, self.h, theta, i));
+        let (theta, _) = brent(derivative, (0.0, d0 * self.h), (1.0, d1 * self.h), None, |_| 1e-14, 200).ok()?;
+        let mut value = [0.0];
+        self.core.dense(self.start, self.h, theta, i..i + 1, &mut value);
+        Some(Extremum { time: self.t0 + theta * self.h, value: value[0], maximum: d0 > 0.0 })
+    }
+}
+
+/// The result of [`simulate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// Where it ended: the final time, or the end of the step at which the observer stopped it.
+    pub time: f64,
+    /// `x` there.
+    pub state: DVector<f64>,
+    /// Whether the observer stopped it before the final time.
+    pub stopped_early: bool,
+    /// Every crossing of a switching surface.
+    pub events: Vec<SwitchingEvent>,
+    /// Steps and evaluations.
+    pub statistics: IntegrationStatistics,
+}
+
+/// `x(T)`, `Φ(T)`, `ξ(T)` and `f(x(T), p)` of `x' = f(x, p)` from `x(0) = x0`, locating every
+/// crossing of a switching surface (see the module documentation).
+///
+/// # Errors
+/// [`NumericError::DimensionMismatch`] if `x0` does not have the field's dimension;
+/// [`NumericError::NonFinite`] for a non-finite `x0`, `p`, `duration` or a non-finite value of
+/// `f`, `f_x` or `f_p` along the way; [`NumericError::InvalidInterval`] unless `duration > 0`;
+/// [`NumericError::InvalidArgument`] for bad tolerances; [`NumericError::IntegrationFailed`]
+/// on step-size underflow or an exhausted step budget.
+pub fn flow<F: VectorField + ?Sized>(
+    field: &F,
+    x0: &[f64],
+    parameter: f64,
+    duration: f64,
+    options: &FlowOptions,
+) -> Result<Flow> {
+    let n = field.dimension();
+    ensure_dimension("initial state length", n, x0.len())?;
+    ensure_finite(x0, "initial state")?;
+    ensure_finite([parameter].iter(), "parameter")?;
+    validate_duration(0.0, duration)?;
+    let max_step = validate_options(&options.integrator, duration)?;
+
+    let total = n + n * n + n;
+    let mut y = vec![0.0; total];
+    y[..n].copy_from_slice(x0);
+    for i in 0..n {
+        y[n + i * n + i] = 1.0;
+    }
+    let mut jacobian = DMatrix::zeros(n, n);
+    let mut rhs = |_t: f64, y: &[f64], out: &mut [f64]| -> Result<()> {
+        let (x, rest) = y.split_at(n);
+        let (phi, xi) = rest.split_at(n * n);
+        let (dx, dr) = out.split_at_mut(n);
+        let (dphi, dxi) = dr.split_at_mut(n * n);
+        field.evaluate(x, parameter, dx);
+        ensure_finite(dx.iter(), "vector field f(x, p)")?;
+        field.jacobian(x, parameter, &mut jacobian);
+        ensure_finite(jacobian.iter(), "Jacobian ∂f/∂x")?;
+        field.parameter_derivative(x, parameter, dxi);
+        ensure_finite(dxi.iter(), "parameter derivative ∂f/∂p")?;
+        let mut dphi = DMatrixViewMut::from_slice(dphi, n, n);
+        dphi.gemm(1.0, &jacobian, &DMatrixView::from_slice(phi, n, n), 0.0);
+        let mut dxi = DMatrixViewMut::from_slice(dxi, n, 1);
+        dxi.gemm(1.0, &jacobian, &DMatrixView::from_slice(xi, n, 1), 1.0);
+        Ok(())
+    };
+
+    let mut range = StateRange::new(x0);
+    let mut trajectory = options.record_trajectory.then(|| Trajectory {
+        times: vec![0.0],
+        states: vec![DVector::from_column_slice(x0)],
+        evaluations: 0,
+        rejected_steps: 0,
+    });
+    let mut observer = |step: &StepView<'_>| {
+        for i in 0..n {
+            range.include(i, step.end_state()[i]);
+            if let Some(extremum) = step.extremum(i) {
+                range.include(i, extremum.value);
+            }
+        }
+        if let Some(trajectory) = &mut trajectory {
+            trajectory.times.push(step.end_time());
+            trajectory.states.push(DVector::from_column_slice(step.end_state()));
+        }
+        ControlFlow::Continue(())
+    };
+    let groups = [0..n, n..total];
+    let problem = Problem { n, groups: &groups, options: &options.integrator, max_step };
+    let outcome = problem.drive(&mut rhs, field, 0.0, duration, &mut y, &mut observer)?;
+
+    let mut derivative = DVector::zeros(n);
+    field.evaluate(&y[..n], parameter, derivative.as_mut_slice());
+    ensure_finite(derivative.iter(), "vector field f(x, p)")?;
+    if let Some(trajectory) = &mut trajectory {
+        trajectory.evaluations = outcome.statistics.evaluations;
+        trajectory.rejected_steps = outcome.statistics.rejected_steps;
+    }
+    Ok(Flow {
+        state: DVector::from_column_slice(&y[..n]),
+        state_transition: DMatrix::from_column_slice(n, n, &y[n..n + n * n]),
+        parameter_sensitivity: DVector::from_column_slice(&y[n + n * n..]),
+        derivative,
+        range,
+        events: outcome.events,
+        trajectory,
+        statistics: outcome.statistics,
+    })
+}
+
+/// Integrates `x' = f(x, p(t))` from `x(t₀) = x0` to `t_end`, locating every crossing of a
+/// switching surface, and calls `observer` with every accepted step; it stops early when the
+/// observer returns [`ControlFlow::Break`].
+///
+/// No sensitivities and no allocation per step: the cost is six evaluations of `f` and `O(n)`
+/// arithmetic per step.
+///
+/// # Errors
+/// As [`flow`]; a non-finite `p(t)` is reported as [`NumericError::NonFinite`].
+pub fn simulate<F, P, O>(
+    field: &F,
+    x0: &[f64],
+    (t0, t_end): (f64, f64),
+    parameter: P,
+    options: &Dopri5Options,
+    mut observer: O,
+) -> Result<Simulation>
+where
+    F: VectorField + ?Sized,
+    P: Fn(f64) -> f64,
+    O: FnMut(&StepView<'_>) -> ControlFlow<()>,
+{
+    let n = field.dimension();
+    ensure_dimension("initial state length", n, x0.len())?;
+    ensure_finite(x0, "initial state")?;
+    validate_duration(t0, t_end)?;
+    let max_step = validate_options(options, t_end - t0)?;
+    let mut rhs = |t: f64, x: &[f64], out: &mut [f64]| -> Result<()> {
+        let p = parameter(t);
+        ensure_finite([p].iter(), "parameter p(t)")?;
+        field.evaluate(x, p, out);
+        ensure_finite(out.iter(), "vector field f(x, p)")
+    };
+    let mut y = x0.to_vec();
+    let whole = 0..n;
+    let problem = Problem { n, groups: std::slice::from_ref(&whole), options, max_step };
+    let outcome = problem.drive(&mut rhs, field, t0, t_end, &mut y, &mut observer)?;
+    Ok(Simulation {
+        time: outcome.time,
+        state: DVector::from_vec(y),
+        stopped_early: outcome.stopped_early,
+        events: outcome.events,
+        statistics: outcome.statistics,
+    })
+}
+
+fn validate_duration(t0: f64, t_end: f64) -> Result<()> {
+    ensure_finite([t0, t_end].iter(), "integration interval")?;
+    if t0 >= t_end {
+        return Err(NumericError::InvalidInterval { lower: t0, upper: t_end });
+    }
+    Ok(())
+}
+
+/// What an integration of an (augmented) system whose first `n` components are the state needs.
+struct Problem<'a> {
+    n: usize,
+    groups: &'a [Range<usize>],
+    options: &'a Dopri5Options,
+    max_step: f64,
+}
+
+struct Outcome {
+    time: f64,
+    stopped_early: bool,
+    events: Vec<SwitchingEvent>,
+    statistics: IntegrationStatistics,
+}
+
+/// Brent's tolerance on the fraction θ of a step at which a surface is crossed.
+const EVENT_TOLERANCE: f64 = 1e-14;
+
+impl Problem<'_> {
+    /// The adaptive loop with event location; `y` holds the start and, on return, the end.
+    fn drive<R, F, O>(
+        &self,
+        rhs: &mut R,
+        field: &F,
+        t0: f64,
+        t_end: f64,
+        y: &mut [f64],
+        observer: &mut O,
+    ) -> Result<Outcome>
+    where
+        R: RightHandSide,
+        F: VectorField + ?Sized,
+        O: FnMut(&StepView<'_>) -> ControlFlow<()>,
+    {
+        let (n, options) = (self.n, self.options);
+        let surfaces = field.switching_count();
+        let mut core = Dopri5Core::new(y.len());
+        let mut t = t0;
+        core.start(rhs, t, y)?;
+        let mut h = match options.initial_step {
+            Some(h) => h,
+            None => core.initial_step(rhs, t, y, options.rtol, options.atol, self.groups)?,
+        }
+        .min(self.max_step)
+        .min(t_end - t0);
+
+        // σ at the current point, and the side (±1; 0 while on a surface) the trajectory is on.
+        let mut sigma = vec![0.0; surfaces];
+        let mut sigma_end = vec![0.0; surfaces];
+        let mut dense = vec![0.0; n];
+        let mut probe = vec![0.0; surfaces];
+        field.switching(&y[..n], &mut sigma);
+        ensure_finite(sigma.iter(), "switching function σ(x)")?;
+        let mut side: Vec<f64> = sigma.iter().map(|&s| side_of(s)).collect();
+
+        let mut events = Vec::new();
+        let mut statistics = IntegrationStatistics::default();
+        let mut last_rejected = false;
+        for _ in 0..options.max_steps {
+            if t >= t_end {
+                statistics.evaluations = core.evaluations;
+                return Ok(Outcome { time: t, stopped_early: false, events, statistics });
+            }
+            let final_step = t + 1.01 * h >= t_end;
+            if final_step {
+                h = t_end - t;
+            }
+            if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+                return Err(NumericError::IntegrationFailed { time: t, reason: "step size underflow" });
+            }
+            let mut t_new = if final_step { t_end } else { t + h };
+            core.attempt(rhs, t, y, h, t_new)?;
+            let error_norm = core.error_norm(y, h, options.rtol, options.atol, self.groups);
+            let mut factor = if error_norm == 0.0 { MAX_FACTOR } else { SAFETY * error_norm.powf(-0.2) };
+            factor = factor.clamp(MIN_FACTOR, if last_rejected { 1.0 } else { MAX_FACTOR });
+            if error_norm.is_nan() || error_norm > 1.0 {
+                statistics.rejected_steps += 1;
+                last_rejected = true;
+                h = (h * factor).min(self.max_step);
+                continue;
+            }
+            last_rejected = false;
+
+            let mut event = None;
+            let mut step = h;
+            if surfaces > 0 {
+                field.switching(&core.y_new[..n], &mut sigma_end);
+                ensure_finite(sigma_end.iter(), "switching function σ(x)")?;
+                let mut earliest: Option<(f64, usize)> = None;
+                for i in 0..surfaces {
+                    if side[i] == 0.0 {
+                        side[i] = side_of(sigma_end[i]);
+                        continue;
+                    }
+                    if sigma_end[i] * side[i] >= 0.0 {
+                        continue;
+                    }
+                    // At the start the trajectory is on `side[i]`, if only by rounding just after
+                    // landing on this surface.
+                    let start = if sigma[i] * side[i] > 0.0 { sigma[i] } else { side[i] * f64::MIN_POSITIVE };
+                    let crossing = |theta: f64| -> Result<f64> {
+                        core.dense(y, h, theta, 0..n, &mut dense);
+                        field.switching(&dense, &mut probe);
+                        Ok(probe[i])
+                    };
+                    let (theta, _) =
+                        brent(crossing, (0.0, start), (1.0, sigma_end[i]), None, |_| EVENT_TOLERANCE, 200)?;
+                    if earliest.is_none_or(|(first, _)| theta < first) {
+                        earliest = Some((theta, i));
+                    }
+                }
+                if let Some((theta, i)) = earliest {
+                    side[i] = -side[i];
+                    step = theta * h;
+                    if step <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+                        // Crossed at the step's start (a re-crossing by rounding): only the side
+                        // changes; the step is tried again from the same point.
+                        events.push(SwitchingEvent { time: t, surface: i });
+                        continue;
+                    }
+                    t_new = t + step;
+                    core.attempt(rhs, t, y, step, t_new)?;
+                    events.push(SwitchingEvent { time: t_new, surface: i });
+                    event = Some(i);
+                }
+                field.switching(&core.y_new[..n], &mut sigma);
+            }
+            statistics.steps += 1;
+            let flow = {
+                let view = StepView { core: &core, start: &y[..n], t0: t, t1: t_new, h: step, event };
+                observer(&view)
+            };
+            core.accept(y);
+            t = t_new;
+            if flow.is_break() {
+                statistics.evaluations = core.evaluations;
+                return Ok(Outcome { time: t, stopped_early: t < t_end, events, statistics });
+            }
+            h = (h * factor).min(self.max_step);
+        }
+        if t >= t_end {
+            statistics.evaluations = core.evaluations;
+            return Ok(Outcome { time: t, stopped_early: false, events, statistics });
+        }
+        Err(NumericError::IntegrationFailed { time: t, reason: "step budget (max_steps) exhausted" })
+    }
+}
+
+fn side_of(sigma: f64) -> f64 {
+    if sigma > 0.0 {
+        1.0
+    } else if sigma < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
