@@ -1,10 +1,12 @@
 //! The layering of ARCHITECTURE.md's invariants, read from each crate's manifest: algebra → numeric →
 //! raildyn → ledger | analysis, with charts and sigfig free of workspace crates, and the user's-vehicle
-//! analysis independent of the paper's ledger.
+//! analysis independent of the paper's ledger; contact mechanics and profile geometry are leaves that
+//! raildyn's vehicle files may use to compute f, f′ and λ (never the other way round).
 
 use std::path::Path;
 
-const WORKSPACE_CRATES: &[&str] = &["algebra", "numeric", "raildyn", "ledger", "analysis", "charts", "sigfig"];
+const WORKSPACE_CRATES: &[&str] =
+    &["algebra", "numeric", "raildyn", "ledger", "analysis", "charts", "sigfig", "contact", "profile"];
 
 /// The workspace crates a crate's `[dependencies]` name.
 fn workspace_dependencies(krate: &str) -> Vec<String> {
@@ -22,8 +24,10 @@ fn crates_depend_only_downwards() {
         ("sigfig", &[]),
         ("charts", &[]),
         ("numeric", &["algebra"]),
-        ("raildyn", &["algebra", "numeric"]),
-        ("ledger", &["algebra", "numeric", "raildyn", "charts", "sigfig"]),
+        ("contact", &[]),
+        ("profile", &[]),
+        ("raildyn", &["algebra", "numeric", "contact", "profile"]),
+        ("ledger", &["algebra", "numeric", "raildyn", "contact", "charts", "sigfig"]),
         ("analysis", &["algebra", "numeric", "raildyn", "charts", "sigfig"]),
     ];
     for (krate, ok) in allowed {

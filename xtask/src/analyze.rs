@@ -204,6 +204,9 @@ fn analyze_assembly(
     let speed = if a.units == "si" { "m/s" } else { "ft/s" };
     let show = |x: Option<f64>, d: usize, u: &str| x.map_or("none".to_owned(), |v| format!("{} {u}", sig(v, d)));
     println!("{} ({}, {} units)", file.display(), a.model, a.units);
+    for line in a.wheel_rail_inputs.summary(sig) {
+        println!("  {line}");
+    }
     println!("  critical speed (Hurwitz, exact in speed) {}", show(a.critical_speed, 10, speed));
     println!("  critical speed (eigenvalues)             {}", show(a.critical_speed_eigen, 10, speed));
     if let Some(d) = &a.disagreement {
@@ -243,6 +246,9 @@ fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
     let show = |x: Option<f64>, d: usize| x.map_or("none".to_owned(), |v| sig(v, d));
     let with_unit = |x: Option<f64>, d: usize, u: &str| x.map_or("none".to_owned(), |v| format!("{} {u}", sig(v, d)));
     println!("{} ({}, {} units)", file.display(), a.model, a.units);
+    for line in a.wheel_rail_inputs.summary(sig) {
+        println!("  {line}");
+    }
     println!("  critical speed (Hurwitz)      {}", with_unit(a.critical_speed, 8, speed));
     println!("  critical speed (eigenvalues)  {}", with_unit(a.critical_speed_eigen, 8, speed));
     if let Some(d) = &a.disagreement {

@@ -189,6 +189,8 @@ pub struct Analysis {
     pub min_damping_mode: Option<usize>,
     /// The critical mode's name and shares per body.
     pub critical_mode: Option<CriticalMode>,
+    /// Where f, f′ and λ came from (given, or computed from the contact; see `raildyn::wheel_rail`).
+    pub wheel_rail_inputs: raildyn::WheelRailSources,
 }
 
 impl Analysis {
@@ -698,6 +700,7 @@ impl Analyzer {
             min_damping_speed: modal.threshold.map(|t| t.0),
             min_damping_mode: modal.threshold.map(|t| t.1),
             critical_mode: modal.critical_mode,
+            wheel_rail_inputs: spec.wheel_rail_sources().clone(),
         })
     }
 

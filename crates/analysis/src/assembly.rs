@@ -75,6 +75,8 @@ pub struct AssemblyAnalysis {
     pub below_threshold_from_start: bool,
     /// Why the paper's closed forms are not reported.
     pub closed_form: String,
+    /// Where f, f′ and λ came from (given, or computed from the contact; see `raildyn::wheel_rail`).
+    pub wheel_rail_inputs: raildyn::WheelRailSources,
 }
 
 /// The name of a mode held mostly by `body`: its bogie or the car body, hunting.
@@ -173,6 +175,7 @@ pub fn analyze_assembly(
         min_damping_speed: threshold.map(|t| t.speed),
         min_damping_mode: threshold.map(|t| numbers[t.branch].0),
         below_threshold_from_start: threshold.is_some_and(|t| t.below_from_start),
+        wheel_rail_inputs: vehicle.wheel_rail_sources().clone(),
         closed_form: "the paper's closed forms (eqs. 14, 42) and the kinematic wavelength are for a single \
                       wheelset or a rigid bogie; they do not apply to this vehicle"
             .to_owned(),
@@ -206,6 +209,8 @@ pub fn assembly_report(file: &str, a: &AssemblyAnalysis, speed_unit: &str) -> St
         show(a.min_damping_speed, 6)
     ));
     r.push_str(&format!("| closed form (eq. 14/42), kinematic wavelength | not applicable: {} |\n", a.closed_form));
+    r.push('\n');
+    r.push_str(&a.wheel_rail_inputs.markdown(sig, &Default::default()));
     if let Some(d) = &a.disagreement {
         r.push_str(&format!("\n**The methods disagree:** {d}.\n"));
     }

@@ -116,6 +116,8 @@ pub fn report(file: &str, spec: &VehicleSpec, a: &Analysis) -> String {
     for (q, v, d) in rows {
         out.push_str(&format!("| {q} | {v} | {d} |\n"));
     }
+    out.push('\n');
+    out.push_str(&spec.wheel_rail_sources().markdown(sig, &a.sensitivities));
     if let Some(d) = &a.disagreement {
         out.push_str(&format!("\n**The two critical-speed methods disagree.** {d}.\n"));
     }

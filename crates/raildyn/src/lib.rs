@@ -18,9 +18,11 @@ pub mod stability;
 pub mod system;
 pub mod units;
 pub mod vehicle;
+pub mod wheel_rail;
 
 pub use derivation::{Derivation, ModelError, Step};
 pub use exact::{ExactStability, StabilityBoundary, exact_critical_speed, exact_stability};
 pub use model::{Group, Model, PhysicalModel, bogie, bogie_vehicle, flexible_bogie, two_axle_vehicle, wheelset};
 pub use nested::{AssemblySpec, Vehicle, VehicleKind};
 pub use system::{SymbolicSystem, VehicleSystem};
+pub use wheel_rail::{ConicitySource, CreepSource, WheelRailSources};

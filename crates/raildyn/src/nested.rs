@@ -6,7 +6,8 @@
 //! units = "si"                 # or "imperial"
 //! reference_speed = 30.0
 //! [wheel_rail]   # rolling_radius, contact_half_distance, tread_radius (number or "inf"), rail_head_radius,
-//!                # contact_angle, axle_load, creep_longitudinal, creep_lateral
+//!                # contact_angle, axle_load, creep_longitudinal, creep_lateral (or the keys of
+//!                # crate::wheel_rail: creep = "kalker", …, delta_r_file, conicity_amplitude_mm)
 //! [wheelset]     # mass, yaw_inertia
 //! [primary]      # half_span, k_longitudinal, k_lateral, c_longitudinal (optional, 0), c_lateral (optional, 0)
 //! [frame]        # mass, yaw_inertia, semi_wheelbase          (flexible_bogie, bogie_vehicle)
@@ -26,9 +27,10 @@ use std::path::Path;
 
 use crate::units::{Dimension, UnitSystem, convert};
 use crate::vehicle::{
-    MAX_FILE_BYTES, Problem, ProblemKind, VehicleFileError, VehicleKey, VehicleSpec, check_value, describe_value,
-    edit_distance, quoted_list, read_name, read_number, syntax_problem,
+    MAX_FILE_BYTES, Problem, ProblemKind, VehicleFileError, VehicleKey, VehicleSpec, base_folder, check_value,
+    describe_value, edit_distance, quoted_list, read_name, read_number, read_vehicle_file, syntax_problem,
 };
+use crate::wheel_rail::WheelRailSources;
 
 /// Every model kind a vehicle file may name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -174,6 +176,8 @@ pub struct AssemblySpec {
     reference_speed: f64,
     /// One value per entry of `FIELDS` (None for a table the kind has not).
     values: Vec<Option<f64>>,
+    /// Where f, f′ and λ came from.
+    sources: WheelRailSources,
 }
 
 impl AssemblySpec {
@@ -222,7 +226,13 @@ impl AssemblySpec {
             units,
             reference_speed: convert(self.reference_speed, Dimension::Speed, self.units, units),
             values,
+            sources: self.sources.clone(),
         }
+    }
+
+    /// Where f, f′ and the conicity came from (see [`crate::wheel_rail`]).
+    pub fn wheel_rail_sources(&self) -> &WheelRailSources {
+        &self.sources
     }
 
     /// The vehicle as a nested file that reads back to an equal spec.
@@ -265,7 +275,7 @@ impl Vehicle {
         if text.len() > MAX_FILE_BYTES {
             return Err(error(vec![Problem::new("", ProblemKind::TooLarge { bytes: text.len() as u64 })]));
         }
-        let table = match text.parse::<toml::Table>() {
+        let mut table = match text.parse::<toml::Table>() {
             Ok(table) => table,
             Err(syntax) => return Err(error(vec![syntax_problem(text, &syntax)])),
         };
@@ -291,6 +301,12 @@ impl Vehicle {
         let units = read_name(&table, "units", &unit_names, &mut problems, |found| {
             UnitSystem::from_name(found).ok_or_else(|| ProblemKind::UnknownUnits { found: found.to_string() })
         });
+        // Creep coefficients and conicity computed from the contact replace their source keys first.
+        let mut sources = WheelRailSources::default();
+        if let Some(toml::Value::Table(wheel_rail)) = table.get_mut("wheel_rail") {
+            sources =
+                crate::wheel_rail::resolve(wheel_rail, "wheel_rail.", units, &base_folder(file_name), &mut problems);
+        }
         let reference_speed = match table.get("reference_speed") {
             None => {
                 problems.push(missing("reference_speed", K::ReferenceSpeed, None, units));
@@ -378,29 +394,22 @@ impl Vehicle {
         }
         if kind == VehicleKind::Wheelset {
             return VehicleSpec::from_toml_str(&flat_wheelset(units, reference_speed, &values), file_name)
-                .map(Vehicle::Paper);
+                .map(|spec| Vehicle::Paper(spec.with_sources(sources)));
         }
-        Ok(Vehicle::Assembly(AssemblySpec { kind, units, reference_speed, values }))
+        Ok(Vehicle::Assembly(AssemblySpec { kind, units, reference_speed, values, sources }))
     }
 
     /// Reads a vehicle file of any kind.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Vehicle, VehicleFileError> {
-        let path = path.as_ref();
-        let file_name = path.display().to_string();
-        // Refuse an oversized file before reading it, as the flat reader does.
-        if let Ok(meta) = std::fs::metadata(path)
-            && meta.is_file()
-            && meta.len() > MAX_FILE_BYTES as u64
-        {
-            let problem = Problem::new("", ProblemKind::TooLarge { bytes: meta.len() });
-            return Err(VehicleFileError { file: file_name, problems: vec![problem] });
-        }
-        match std::fs::read_to_string(path) {
-            Ok(text) => Vehicle::from_toml_str(&text, &file_name),
-            Err(e) => Err(VehicleFileError {
-                file: file_name,
-                problems: vec![Problem::new("", ProblemKind::Unreadable { message: e.to_string() })],
-            }),
+        let (text, file_name) = read_vehicle_file(path.as_ref())?;
+        Vehicle::from_toml_str(&text, &file_name)
+    }
+
+    /// Where f, f′ and the conicity came from.
+    pub fn wheel_rail_sources(&self) -> &WheelRailSources {
+        match self {
+            Vehicle::Paper(spec) => spec.wheel_rail_sources(),
+            Vehicle::Assembly(spec) => spec.wheel_rail_sources(),
         }
     }
 

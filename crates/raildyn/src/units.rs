@@ -31,6 +31,9 @@ pub const KILOGRAMS_PER_SLUG: f64 = 14.593902937206364;
 /// 1.35581794833140040), nearest `f64`.
 pub const KILOGRAM_METRES_SQUARED_PER_SLUG_FOOT_SQUARED: f64 = 1.3558179483314004;
 
+/// Pascals in one lbf/ft² (4.4482216152605 / 0.3048² Pa, exactly 47.880258980335840…), nearest `f64`.
+pub const PASCALS_PER_POUND_FORCE_PER_SQUARE_FOOT: f64 = 47.880258980335846;
+
 /// A system of units in which a vehicle file states its quantities.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -86,6 +89,8 @@ impl UnitSystem {
             (UnitSystem::Si, Stiffness) => "N/m",
             (UnitSystem::Si, Damping) => "N s/m",
             (UnitSystem::Si, MomentOfInertia) => "kg m^2",
+            (UnitSystem::Imperial, Pressure) => "lbf/ft^2",
+            (UnitSystem::Si, Pressure) => "Pa",
         }
     }
 }
@@ -120,6 +125,8 @@ pub enum Dimension {
     CreepCoefficient,
     /// Plane angle in radians; the same in every system.
     Angle,
+    /// Pressure or elastic modulus, force/length²: lbf/ft² or Pa.
+    Pressure,
 }
 
 impl Dimension {
@@ -133,6 +140,7 @@ impl Dimension {
             // lbf/ft and lbf·s/ft are numerically the slug factor (lbf·s²/ft) with s = 1.
             Dimension::Stiffness | Dimension::Damping => KILOGRAMS_PER_SLUG,
             Dimension::MomentOfInertia => KILOGRAM_METRES_SQUARED_PER_SLUG_FOOT_SQUARED,
+            Dimension::Pressure => PASCALS_PER_POUND_FORCE_PER_SQUARE_FOOT,
         }
     }
 }
@@ -181,6 +189,8 @@ mod tests {
         assert!(is_nearest(KILOGRAMS_PER_SLUG, 44_482_216_152_605, 3048 * 10i128.pow(9)));
         // slug ft^2 = lbf ft = 44482216152605e-13 * 3048e-4
         assert!(is_nearest(KILOGRAM_METRES_SQUARED_PER_SLUG_FOOT_SQUARED, 44_482_216_152_605 * 3048, 10i128.pow(17)));
+        // lbf/ft^2 = 44482216152605e-13 / (3048e-4)^2
+        assert!(is_nearest(PASCALS_PER_POUND_FORCE_PER_SQUARE_FOOT, 44_482_216_152_605, 9_290_304 * 10i128.pow(5)));
         // The computed quotient is one ulp off, which is why the literal is used.
         assert!(!is_nearest(NEWTONS_PER_POUND_FORCE / METRES_PER_FOOT, 44_482_216_152_605, 3048 * 10i128.pow(9)));
     }

@@ -29,6 +29,10 @@
 //! A bogie file adds `bogie_mass` (γm, the frame with both wheelsets),
 //! `bogie_yaw_inertia` (j̄ml²) and `semi_wheelbase` (βl).
 //!
+//! `creep = "kalker"` (with `youngs_modulus`, `poisson_ratio`) may replace the two
+//! creep coefficients, and `delta_r_file` (with `conicity_amplitude_mm`) the contact
+//! angle: see [`crate::wheel_rail`], which computes them before the keys are read.
+//!
 //! Reading a file checks everything it can and reports every problem at once
 //! in a [`VehicleFileError`]; a [`VehicleSpec`] therefore always holds a
 //! complete, physically admissible vehicle whose values stay admissible when
@@ -39,6 +43,7 @@ use std::fmt;
 use std::path::Path;
 
 use crate::units::{Dimension, UnitSystem, convert};
+use crate::wheel_rail::WheelRailSources;
 
 /// Largest contact angle δ0 accepted, in radians. The theory linearises in δ0
 /// (products of δ0 with the displacements are dropped), so δ0 must be small.
@@ -342,7 +347,32 @@ const UNITS_KEY: &str = "units";
 
 /// Every key a vehicle file may contain, for suggestions and messages.
 fn accepted_key_names() -> impl Iterator<Item = &'static str> {
-    [MODEL_KEY, UNITS_KEY].into_iter().chain(VehicleKey::ALL.into_iter().map(VehicleKey::name))
+    [MODEL_KEY, UNITS_KEY]
+        .into_iter()
+        .chain(VehicleKey::ALL.into_iter().map(VehicleKey::name))
+        .chain(crate::wheel_rail::SOURCE_KEYS)
+}
+
+/// The text of a vehicle file and its name for messages; an oversized file is refused before it is
+/// read (it may be a device or a huge log).
+pub(crate) fn read_vehicle_file(path: &Path) -> Result<(String, String), VehicleFileError> {
+    let file_name = path.display().to_string();
+    let refuse = |kind| Err(VehicleFileError { file: file_name.clone(), problems: vec![Problem::new("", kind)] });
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.is_file()
+        && meta.len() > MAX_FILE_BYTES as u64
+    {
+        return refuse(ProblemKind::TooLarge { bytes: meta.len() });
+    }
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((text, file_name)),
+        Err(io_error) => refuse(ProblemKind::Unreadable { message: io_error.to_string() }),
+    }
+}
+
+/// The folder that file names inside the vehicle file `file_name` are relative to.
+pub(crate) fn base_folder(file_name: &str) -> std::path::PathBuf {
+    Path::new(file_name).parent().map_or_else(std::path::PathBuf::new, Path::to_path_buf)
 }
 
 /// The bogie-only quantities of a bogie file, in the file's units.
@@ -392,6 +422,8 @@ pub struct VehicleSpec {
     contact_angle: f64,
     /// Present exactly for a bogie, so the model kind cannot disagree with the data.
     bogie: Option<BogieSpec>,
+    /// Where f, f′ and λ came from.
+    sources: WheelRailSources,
 }
 
 /// One optional value per [`VehicleKey`], indexed by `key as usize`; a coned
@@ -405,7 +437,7 @@ impl VehicleSpec {
         if text.len() > MAX_FILE_BYTES {
             return Err(error(vec![Problem::new("", ProblemKind::TooLarge { bytes: text.len() as u64 })]));
         }
-        let table = match text.parse::<toml::Table>() {
+        let mut table = match text.parse::<toml::Table>() {
             Ok(table) => table,
             Err(syntax) => return Err(error(vec![syntax_problem(text, &syntax)])),
         };
@@ -418,6 +450,8 @@ impl VehicleSpec {
         let units = read_name(&table, UNITS_KEY, &unit_names, &mut problems, |found| {
             UnitSystem::from_name(found).ok_or_else(|| ProblemKind::UnknownUnits { found: found.to_string() })
         });
+        // Creep coefficients and conicity computed from the contact replace their source keys first.
+        let sources = crate::wheel_rail::resolve(&mut table, "", units, &base_folder(file_name), &mut problems);
         let values = read_values(&table, model, units, &mut problems);
         // Unknown keys: the first few named (with a suggestion where one is close), the rest
         // counted, and the accepted keys listed once, so that the message stays readable
@@ -450,30 +484,27 @@ impl VehicleSpec {
             }
         }
         match VehicleSpec::from_values(units, model, &values) {
-            Some(spec) if problems.is_empty() => Ok(spec),
+            Some(spec) if problems.is_empty() => Ok(spec.with_sources(sources)),
             _ => Err(error(problems)),
         }
     }
 
+    /// The same vehicle, recording where its wheel–rail inputs came from.
+    pub(crate) fn with_sources(mut self, sources: WheelRailSources) -> VehicleSpec {
+        self.sources = sources;
+        self
+    }
+
+    /// Where f, f′ and the conicity came from: given, or computed from the contact
+    /// ([`crate::wheel_rail`]). [`to_toml_string`](Self::to_toml_string) writes the numbers only.
+    pub fn wheel_rail_sources(&self) -> &WheelRailSources {
+        &self.sources
+    }
+
     /// Reads a vehicle file; messages are labelled with the path as given.
     pub fn from_file(path: impl AsRef<Path>) -> Result<VehicleSpec, VehicleFileError> {
-        let path = path.as_ref();
-        let file_name = path.display().to_string();
-        // Refuse an oversized file before reading it (it may be a device or a huge log).
-        if let Ok(meta) = std::fs::metadata(path)
-            && meta.is_file()
-            && meta.len() > MAX_FILE_BYTES as u64
-        {
-            let problem = Problem::new("", ProblemKind::TooLarge { bytes: meta.len() });
-            return Err(VehicleFileError { file: file_name, problems: vec![problem] });
-        }
-        match std::fs::read_to_string(path) {
-            Ok(text) => VehicleSpec::from_toml_str(&text, &file_name),
-            Err(io_error) => Err(VehicleFileError {
-                file: file_name,
-                problems: vec![Problem::new("", ProblemKind::Unreadable { message: io_error.to_string() })],
-            }),
-        }
+        let (text, file_name) = read_vehicle_file(path.as_ref())?;
+        VehicleSpec::from_toml_str(&text, &file_name)
     }
 
     /// Writes the vehicle as a vehicle file that [`from_toml_str`](Self::from_toml_str)
@@ -509,7 +540,9 @@ impl VehicleSpec {
         for key in VehicleKey::ALL {
             converted[key as usize] = self.value(key).map(|value| convert(value, key.dimension(), self.units, units));
         }
-        VehicleSpec::from_values(units, self.model(), &converted).expect("converting a complete spec keeps every key")
+        VehicleSpec::from_values(units, self.model(), &converted)
+            .expect("converting a complete spec keeps every key")
+            .with_sources(self.sources.clone())
     }
 
     /// The value of `key` in this spec's units: `None` for a bogie key of a
@@ -570,6 +603,7 @@ impl VehicleSpec {
             rail_head_radius: get(VehicleKey::RailHeadRadius)?,
             contact_angle: get(VehicleKey::ContactAngle)?,
             bogie,
+            sources: WheelRailSources::default(),
         })
     }
 
@@ -1157,6 +1191,35 @@ pub enum ProblemKind {
         /// Their unit symbol; empty when the file's units are unknown.
         unit: &'static str,
     },
+    /// A key given together with another that computes it.
+    ConflictsWith {
+        /// The other key (and its value).
+        other: String,
+        /// Why they cannot both be given.
+        why: String,
+    },
+    /// A key that is used only together with another.
+    OnlyWith {
+        /// What it needs.
+        needs: String,
+    },
+    /// `creep` names no known method.
+    UnknownCreepMethod {
+        /// The name found.
+        found: String,
+    },
+    /// A number outside its admissible range.
+    Inadmissible {
+        /// The value found.
+        value: f64,
+        /// The range, in words.
+        why: String,
+    },
+    /// A value computed from the contact (Hertz + Kalker, a Δr table) could not be computed.
+    Resolution {
+        /// Why, naming the file or value concerned.
+        message: String,
+    },
     /// A valid value that becomes invalid when converted to another unit
     /// system (overflow, underflow, or two values rounding together).
     NotRepresentable {
@@ -1267,6 +1330,16 @@ impl fmt::Display for ProblemKind {
                 quantity(*bogie_yaw_inertia, unit),
                 quantity(*wheelsets_yaw_inertia, unit)
             ),
+            ProblemKind::ConflictsWith { other, why } => write!(f, "given together with {other}: {why}"),
+            ProblemKind::OnlyWith { needs } => write!(f, "is used only with {needs}; add it or remove this key"),
+            ProblemKind::UnknownCreepMethod { found } => write!(
+                f,
+                "unknown creep method {}; accepted: \"kalker\" (Hertz + Kalker from the materials), or leave `creep` \
+                 out and give creep_longitudinal and creep_lateral",
+                quote(found)
+            ),
+            ProblemKind::Inadmissible { value, why } => write!(f, "found {value:?}: {why}"),
+            ProblemKind::Resolution { message } => f.write_str(message),
             ProblemKind::NotRepresentable { units, problem } => {
                 write!(f, "value cannot be converted to {units} units: after conversion, {problem}")
             }
