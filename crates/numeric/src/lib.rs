@@ -29,6 +29,9 @@
 //! * **Periodic orbits** — single shooting on `(x₀, T)` with a phase condition and the exact
 //!   Jacobian ([`find_periodic_orbit`]), Floquet multipliers by deflation of the flow direction
 //!   ([`floquet_multipliers`]);
+//! * **Continuation** — branches of periodic orbits in `p` by pseudo-arclength from a Hopf point
+//!   or a given cycle, through folds of cycles, which are located; every point with its period,
+//!   amplitude, multipliers and stability ([`continue_periodic_orbits`], [`Branch`]);
 //! * **The bridge from exact algebra** — the coefficient matrices of a polynomial
 //!   matrix of the `algebra` crate with its symbols bound ([`coefficient_matrices`]).
 //!
@@ -67,6 +70,7 @@
 //! # Ok::<(), numeric::NumericError>(())
 //! ```
 
+mod continuation;
 mod critical;
 mod eigen;
 mod error;
@@ -83,6 +87,10 @@ mod state;
 mod tracking;
 mod vector_field;
 
+pub use continuation::{
+    Amplitude, Branch, BranchPoint, BranchStart, ContinuationOptions, ContinuationScales, Fold, StopReason,
+    continue_periodic_orbits,
+};
 pub use critical::{
     Crossing, CrossingDirection, ScanOptions, ScanResolution, StabilityScan, StabilityVerdict, scan_stability,
 };

@@ -1,0 +1,566 @@
+//! Pseudo-arclength continuation of periodic orbits of `x' = f(x, p)` in the parameter `p`.
+//!
+//! Unknowns `z = (x₀, T, p) ∈ ℝⁿ⁺²`; along a branch `G(z) = 0` with the `n + 1` equations of
+//! single shooting (periodicity `x(T; x₀, p) − x₀` and the phase condition
+//! `⟨f(x̂₀, p̂), x₀ − x̂₀⟩`, `x̂₀` the predicted point), whose Jacobian from the variational equations
+//! is
+//!
+//! ```text
+//! J = [ Φ − I   f(x(T))   ξ ]      (Φ = ∂x(T)/∂x₀, ξ = ∂x(T)/∂p, no finite differences)
+//!     [ f̂ᵀ       0        0 ]
+//! ```
+//!
+//! * Tangent: the null vector `τ` of `J`, from the bordered system `[J; (Wτ₋)ᵀ] τ = eₙ₊₂`
+//!   (oriented by the previous tangent `τ₋`), normalised in the weighted norm
+//!   `‖z‖²_W = Σ (zᵢ/sᵢ)²` with the caller's scales `s` for state, period and parameter.
+//! * Predictor `z* = z + h τ`; corrector: Newton on `[G(z); ⟨Wτ, z − z*⟩] = 0` (the pseudo-arclength
+//!   condition), converged by the criteria of [`find_periodic_orbit`](crate::find_periodic_orbit).
+//!   Step control: a failed or too-far (`‖z − z*‖_W > h`) or too-sharply-turning (`⟨τ, τ₋⟩_W <
+//!   0.9`) step is retried at half the length; after a success the length is scaled by
+//!   `target / iterations` (within ½–2) up to `max_step`.
+//! * Folds of cycles: a sign change of `dp/ds` (`τ_p`) between consecutive points. The fold is
+//!   located by Brent's method on `σ ↦ τ_p(z(σ))`, `z(σ)` the point corrected from `z + στ`, to
+//!   `10⁻¹⁰` of the step, and reported with its own multipliers (one of which is then 1, double).
+//! * Stops: `p` leaves `parameter_range`, the amplitude leaves `amplitude_range`, `max_points`
+//!   reached, or the step length falls below `min_step` (the reason is recorded).
+//! * Start at a Hopf point `(x*, p_H)` with critical eigenpair `iω`, `v`: the branch leaves
+//!   `z_H = (x*, 2π/ω, p_H)` along `τ = (Re v, 0, 0)`, so the first predictor is
+//!   `x₀ = x* + ε Re v/‖Re v‖_W`, `T = 2π/ω`; or from a given cycle, corrected by shooting first.
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+
+use crate::critical::brent;
+use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
+use crate::floquet::{FloquetMultipliers, floquet_multipliers};
+use crate::flow::{Flow, StateRange, flow};
+use crate::shooting::{ShootingOptions, find_periodic_orbit, solve};
+use crate::vector_field::VectorField;
+
+/// Where a branch of periodic orbits starts.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BranchStart {
+    /// At a Hopf point: the equilibrium `x*` at `p_H`, its critical eigenvalue `iω` (`ω > 0`) and
+    /// eigenvector `v`; the first cycle is sought at distance `step` (weighted norm) from `x*`.
+    Hopf {
+        /// `x*`.
+        equilibrium: DVector<f64>,
+        /// `p_H`.
+        parameter: f64,
+        /// `ω`.
+        frequency: f64,
+        /// `v` with `A v = iω v`.
+        eigenvector: DVector<Complex64>,
+    },
+    /// At a cycle near `(state, period)` at `parameter`, corrected by shooting first, followed
+    /// towards increasing (`increasing_parameter`) or decreasing `p`.
+    Cycle {
+        /// A point near the cycle.
+        state: DVector<f64>,
+        /// Its period, roughly.
+        period: f64,
+        /// The parameter.
+        parameter: f64,
+        /// The direction in `p` to go.
+        increasing_parameter: bool,
+    },
+}
+
+/// How a branch point's amplitude is measured from the orbit's componentwise range.
+#[derive(Debug, Clone)]
+pub enum Amplitude {
+    /// `maxₜ ‖x(t) − c‖∞`; `None` takes `c` = the Hopf equilibrium, or the origin for a cycle start.
+    MaxNormAbout(Option<DVector<f64>>),
+    /// `maxₜ xᵢ(t)` for the component `i`.
+    ComponentMax(usize),
+    /// A caller's measure of the range.
+    Custom(fn(&StateRange) -> f64),
+}
+
+/// Typical sizes of the unknowns, which weight the arclength norm `Σ (zᵢ/sᵢ)²`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContinuationScales {
+    /// Of every state component.
+    pub state: f64,
+    /// Of the period.
+    pub period: f64,
+    /// Of the parameter.
+    pub parameter: f64,
+}
+
+impl Default for ContinuationScales {
+    fn default() -> Self {
+        Self { state: 1.0, period: 1.0, parameter: 1.0 }
+    }
+}
+
+/// Settings of [`continue_periodic_orbits`].
+#[derive(Debug, Clone)]
+pub struct ContinuationOptions {
+    /// Integration and Newton criteria, for the corrector and the initial shooting (the corrector
+    /// gets `max(4, max_iterations / 3)` iterations before the step is halved).
+    pub shooting: ShootingOptions,
+    /// The first step (weighted arclength), also the distance of the first cycle from a Hopf point.
+    pub initial_step: f64,
+    /// Smallest step before giving up.
+    pub min_step: f64,
+    /// Largest step.
+    pub max_step: f64,
+    /// Newton iterations aimed at per step.
+    pub target_iterations: usize,
+    /// Stop when `p` leaves this interval.
+    pub parameter_range: (f64, f64),
+    /// Stop when the amplitude leaves this interval.
+    pub amplitude_range: (f64, f64),
+    /// Largest number of branch points.
+    pub max_points: usize,
+    /// The arclength weights.
+    pub scales: ContinuationScales,
+    /// The amplitude measure.
+    pub amplitude: Amplitude,
+}
+
+impl Default for ContinuationOptions {
+    fn default() -> Self {
+        Self {
+            shooting: ShootingOptions::default(),
+            initial_step: 1e-2,
+            min_step: 1e-8,
+            max_step: 0.1,
+            target_iterations: 4,
+            parameter_range: (f64::NEG_INFINITY, f64::INFINITY),
+            amplitude_range: (0.0, f64::INFINITY),
+            max_points: 200,
+            scales: ContinuationScales::default(),
+            amplitude: Amplitude::MaxNormAbout(None),
+        }
+    }
+}
+
+/// One periodic orbit of a branch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BranchPoint {
+    /// `p`.
+    pub parameter: f64,
+    /// `T`.
+    pub period: f64,
+    /// The amplitude ([`ContinuationOptions::amplitude`]).
+    pub amplitude: f64,
+    /// A point `x₀` of the orbit.
+    pub initial_state: DVector<f64>,
+    /// The Floquet multipliers.
+    pub multipliers: FloquetMultipliers,
+    /// Whether every nontrivial multiplier is inside the unit circle.
+    pub stable: bool,
+    /// `dp/ds`, the parameter component of the unit tangent (changes sign at a fold).
+    pub parameter_slope: f64,
+    /// Weighted arclength from the branch's first point.
+    pub arclength: f64,
+    /// `‖x(T) − x₀‖∞`.
+    pub periodicity_residual: f64,
+    /// Newton iterations of its corrector.
+    pub iterations: usize,
+}
+
+/// A located fold (saddle-node) of cycles, between branch points `after` and `after + 1`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fold {
+    /// The orbit at the fold (its `parameter_slope` ≈ 0).
+    pub point: BranchPoint,
+    /// The index of the branch point before it.
+    pub after: usize,
+    /// Located by the root finder on `dp/ds` (`false`: it failed, and `point` is the bracketing
+    /// branch point with the smaller `|dp/ds|`).
+    pub refined: bool,
+}
+
+/// Why continuation stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StopReason {
+    /// `p` left `parameter_range`.
+    ParameterRange,
+    /// The amplitude left `amplitude_range`.
+    AmplitudeRange,
+    /// `max_points` points were computed.
+    MaxPoints,
+    /// The step fell below `min_step`; the last failure is given.
+    StepTooSmall(NumericError),
+}
+
+/// A branch of periodic orbits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Branch {
+    /// The points, in the order followed.
+    pub points: Vec<BranchPoint>,
+    /// The folds located between them.
+    pub folds: Vec<Fold>,
+    /// Why it ended.
+    pub stop: StopReason,
+}
+
+/// A corrected point with the flow at it.
+struct Corrected {
+    z: DVector<f64>,
+    flow: Flow,
+    iterations: usize,
+}
+
+struct Continuer<'a, F: ?Sized> {
+    field: &'a F,
+    options: &'a ContinuationOptions,
+    n: usize,
+    /// Squared inverse scales: `⟨a, b⟩_W = Σ wᵢ aᵢ bᵢ`.
+    weights: DVector<f64>,
+    centre: DVector<f64>,
+}
+
+impl<F: VectorField + ?Sized> Continuer<'_, F> {
+    fn inner(&self, a: &DVector<f64>, b: &DVector<f64>) -> f64 {
+        (0..a.len()).map(|i| self.weights[i] * a[i] * b[i]).sum()
+    }
+
+    fn normalise(&self, mut v: DVector<f64>) -> DVector<f64> {
+        let norm = self.inner(&v, &v).sqrt();
+        v /= norm;
+        v
+    }
+
+    fn flow_at(&self, z: &DVector<f64>) -> Result<Flow> {
+        let n = self.n;
+        let (t, p) = (z[n], z[n + 1]);
+        if t <= 0.0 {
+            return Err(NumericError::DegenerateOrbit { reason: "the period left (0, ∞)" });
+        }
+        flow(self.field, &z.as_slice()[..n], p, t, &self.options.shooting.flow)
+    }
+
+    /// The `(n + 1) × (n + 2)` Jacobian `J` at `z` with phase normal `phase`, bordered by `row`.
+    fn bordered(&self, flow: &Flow, phase: &[f64], row: &DVector<f64>) -> DMatrix<f64> {
+        let n = self.n;
+        let mut m = DMatrix::zeros(n + 2, n + 2);
+        m.view_mut((0, 0), (n, n)).copy_from(&flow.state_transition);
+        for i in 0..n {
+            m[(i, i)] -= 1.0;
+            m[(i, n)] = flow.derivative[i];
+            m[(i, n + 1)] = flow.parameter_sensitivity[i];
+            m[(n, i)] = phase[i];
+        }
+        for j in 0..n + 2 {
+            m[(n + 1, j)] = row[j];
+        }
+        m
+    }
+
+    /// Newton on `[G(z); ⟨normal, z − predicted⟩] = 0` from `predicted`.
+    fn correct(&self, predicted: &DVector<f64>, normal: &DVector<f64>) -> Result<Corrected> {
+        let (n, shooting) = (self.n, &self.options.shooting);
+        let mut phase = vec![0.0; n];
+        self.field.evaluate(&predicted.as_slice()[..n], predicted[n + 1], &mut phase);
+        ensure_finite(phase.iter(), "vector field f(x, p)")?;
+        if phase.iter().all(|&v| v == 0.0) {
+            return Err(NumericError::DegenerateOrbit { reason: "the predicted point is an equilibrium" });
+        }
+        let max_iterations = (shooting.max_iterations / 3).max(4);
+        let mut z = predicted.clone();
+        let mut last_step = f64::INFINITY;
+        let mut residual = f64::INFINITY;
+        for iteration in 0..=max_iterations {
+            let flow = self.flow_at(&z)?;
+            let mut g = DVector::zeros(n + 2);
+            for i in 0..n {
+                g[i] = flow.state[i] - z[i];
+                g[n] += phase[i] * (z[i] - predicted[i]);
+            }
+            g[n + 1] = self.inner(normal, &(&z - predicted)) / self.inner(normal, normal).sqrt();
+            residual = g.amax();
+            let scale = 1.0 + z.rows(0, n).amax();
+            if residual <= shooting.residual_tolerance * scale
+                && last_step <= shooting.step_tolerance * (1.0 + z.amax())
+            {
+                return Ok(Corrected { z, flow, iterations: iteration });
+            }
+            if iteration == max_iterations {
+                break;
+            }
+            let row = normal.component_mul(&self.weights) / self.inner(normal, normal).sqrt();
+            let delta = solve(self.bordered(&flow, &phase, &row), -g, "continuation corrector matrix")?;
+            z += &delta;
+            last_step = delta.amax();
+        }
+        Err(NumericError::NewtonDidNotConverge { what: "continuation corrector", iterations: max_iterations, residual })
+    }
+
+    /// The unit tangent at a corrected point, oriented along `previous`.
+    fn tangent(&self, corrected: &Corrected, previous: &DVector<f64>) -> Result<DVector<f64>> {
+        let n = self.n;
+        let row = previous.component_mul(&self.weights);
+        let mut rhs = DVector::zeros(n + 2);
+        rhs[n + 1] = 1.0;
+        let m = self.bordered(&corrected.flow, corrected.flow.derivative.as_slice(), &row);
+        Ok(self.normalise(solve(m, rhs, "continuation tangent system")?))
+    }
+
+    fn point(&self, corrected: &Corrected, tangent: &DVector<f64>, arclength: f64) -> Result<BranchPoint> {
+        let n = self.n;
+        let flow = &corrected.flow;
+        let multipliers = floquet_multipliers(&flow.state_transition, flow.derivative.as_slice())?;
+        let amplitude = match &self.options.amplitude {
+            Amplitude::MaxNormAbout(Some(centre)) => flow.range.max_norm_about(centre.as_slice()),
+            Amplitude::MaxNormAbout(None) => flow.range.max_norm_about(self.centre.as_slice()),
+            Amplitude::ComponentMax(i) => flow.range.max[*i],
+            Amplitude::Custom(measure) => measure(&flow.range),
+        };
+        let x0 = corrected.z.rows(0, n).into_owned();
+        let periodicity_residual = (&flow.state - &x0).amax();
+        Ok(BranchPoint {
+            parameter: corrected.z[n + 1],
+            period: corrected.z[n],
+            amplitude,
+            initial_state: x0,
+            stable: multipliers.is_stable(),
+            multipliers,
+            parameter_slope: tangent[n + 1],
+            arclength,
+            periodicity_residual,
+            iterations: corrected.iterations,
+        })
+    }
+
+    /// A step of length `h` from `(z, τ)`: the corrected point, its tangent, or why not.
+    fn step(&self, z: &DVector<f64>, tangent: &DVector<f64>, h: f64) -> Result<(Corrected, DVector<f64>)> {
+        let predicted = z + tangent * h;
+        let corrected = self.correct(&predicted, tangent)?;
+        let moved = &corrected.z - &predicted;
+        if self.inner(&moved, &moved).sqrt() > h {
+            return Err(NumericError::ContinuationFailed {
+                parameter: corrected.z[self.n + 1],
+                reason: "the corrector moved further than the step",
+            });
+        }
+        let new_tangent = self.tangent(&corrected, tangent)?;
+        if self.inner(&new_tangent, tangent) < 0.9 {
+            return Err(NumericError::ContinuationFailed {
+                parameter: corrected.z[self.n + 1],
+                reason: "the branch turns too sharply for the step",
+            });
+        }
+        Ok((corrected, new_tangent))
+    }
+
+    /// The fold between `(z, τ)` and the point a step `h` further, where `τ_p` changes sign.
+    fn locate_fold(
+        &self,
+        z: &DVector<f64>,
+        tangent: &DVector<f64>,
+        h: f64,
+        slope_end: f64,
+    ) -> Result<(Corrected, DVector<f64>)> {
+        let n = self.n;
+        let slope = |sigma: f64| -> Result<f64> {
+            let corrected = self.correct(&(z + tangent * sigma), tangent)?;
+            Ok(self.tangent(&corrected, tangent)?[n + 1])
+        };
+        let (sigma, _) = brent(slope, (0.0, tangent[n + 1]), (h, slope_end), None, |_| 1e-10 * h, 100)?;
+        let corrected = self.correct(&(z + tangent * sigma), tangent)?;
+        let fold_tangent = self.tangent(&corrected, tangent)?;
+        Ok((corrected, fold_tangent))
+    }
+}
+
+/// Follows a branch of periodic orbits in `p` (see the module documentation).
+///
+/// # Errors
+/// [`NumericError::InvalidArgument`] for inconsistent options or start data (a non-positive
+/// frequency, steps not `0 < min_step ≤ initial_step ≤ max_step`, an amplitude component out of
+/// range); the errors of [`find_periodic_orbit`] for a cycle start; a first step from a Hopf point
+/// that does not converge at any step down to `min_step` as [`NumericError::ContinuationFailed`].
+/// Once the branch has a point, later failures end it with [`StopReason::StepTooSmall`].
+pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
+    field: &F,
+    start: &BranchStart,
+    options: &ContinuationOptions,
+) -> Result<Branch> {
+    let n = field.dimension();
+    validate(options, n)?;
+    let scales = options.scales;
+    let weights = DVector::from_fn(n + 2, |i, _| {
+        let s = if i < n {
+            scales.state
+        } else if i == n {
+            scales.period
+        } else {
+            scales.parameter
+        };
+        1.0 / (s * s)
+    });
+    let centre = match start {
+        BranchStart::Hopf { equilibrium, .. } => equilibrium.clone(),
+        BranchStart::Cycle { .. } => DVector::zeros(n),
+    };
+    let continuer = Continuer { field, options, n, weights, centre };
+
+    let mut points = Vec::new();
+    let mut folds = Vec::new();
+    let (mut z, mut tangent, mut h);
+    match start {
+        BranchStart::Hopf { equilibrium, parameter, frequency, eigenvector } => {
+            ensure_dimension("Hopf equilibrium length", n, equilibrium.len())?;
+            ensure_dimension("Hopf eigenvector length", n, eigenvector.len())?;
+            ensure_finite(equilibrium.iter().chain([*parameter, *frequency].iter()), "Hopf point")?;
+            if frequency.is_nan() || *frequency <= 0.0 {
+                return Err(NumericError::InvalidArgument { what: "Hopf frequency", reason: "must be positive" });
+            }
+            let mut direction = DVector::zeros(n + 2);
+            for i in 0..n {
+                direction[i] = eigenvector[i].re;
+            }
+            if direction.iter().all(|&v| v == 0.0) {
+                return Err(NumericError::InvalidArgument { what: "Hopf eigenvector", reason: "has a zero real part" });
+            }
+            let hopf = DVector::from_fn(n + 2, |i, _| {
+                if i < n {
+                    equilibrium[i]
+                } else if i == n {
+                    2.0 * std::f64::consts::PI / frequency
+                } else {
+                    *parameter
+                }
+            });
+            let direction = continuer.normalise(direction);
+            // The first cycle: steps from the Hopf point, halved until one converges.
+            h = options.initial_step;
+            let first = loop {
+                match continuer.step(&hopf, &direction, h) {
+                    Ok(found) => break found,
+                    Err(_) if h * 0.5 < options.min_step => {
+                        return Err(NumericError::ContinuationFailed {
+                            parameter: *parameter,
+                            reason: "no cycle found near the Hopf point down to the smallest step",
+                        });
+                    }
+                    Err(_) => h *= 0.5,
+                }
+            };
+            let (corrected, first_tangent) = first;
+            points.push(continuer.point(&corrected, &first_tangent, 0.0)?);
+            z = corrected.z;
+            tangent = first_tangent;
+        }
+        BranchStart::Cycle { state, period, parameter, increasing_parameter } => {
+            let orbit = find_periodic_orbit(field, state.as_slice(), *period, *parameter, &options.shooting)?;
+            let mut z0 = DVector::zeros(n + 2);
+            z0.rows_mut(0, n).copy_from(&orbit.initial_state);
+            z0[n] = orbit.period;
+            z0[n + 1] = orbit.parameter;
+            let corrected = Corrected { flow: continuer.flow_at(&z0)?, z: z0, iterations: orbit.iterations };
+            let mut along_p = DVector::zeros(n + 2);
+            along_p[n + 1] = if *increasing_parameter { 1.0 } else { -1.0 };
+            // Bordered by e_p: the tangent with τ_p = ±1, then normalised.
+            let first_tangent = continuer.tangent(&corrected, &along_p.component_div(&continuer.weights))?;
+            points.push(continuer.point(&corrected, &first_tangent, 0.0)?);
+            z = corrected.z;
+            tangent = first_tangent;
+            h = options.initial_step;
+        }
+    }
+
+    let mut arclength = 0.0;
+    let stop = loop {
+        if points.len() >= options.max_points {
+            break StopReason::MaxPoints;
+        }
+        let (corrected, new_tangent) = match continuer.step(&z, &tangent, h) {
+            Ok(found) => found,
+            Err(error) => {
+                h *= 0.5;
+                if h < options.min_step {
+                    break StopReason::StepTooSmall(error);
+                }
+                continue;
+            }
+        };
+        let p = corrected.z[n + 1];
+        if p < options.parameter_range.0 || p > options.parameter_range.1 {
+            break StopReason::ParameterRange;
+        }
+        let slope_before = tangent[n + 1];
+        let offset = &corrected.z - &z;
+        let step_arclength = continuer.inner(&offset, &offset).sqrt();
+        if slope_before * new_tangent[n + 1] < 0.0 {
+            let fold = match continuer.locate_fold(&z, &tangent, h, new_tangent[n + 1]) {
+                Ok((at_fold, fold_tangent)) => {
+                    let offset = &at_fold.z - &z;
+                    let fold_arclength = arclength + continuer.inner(&offset, &offset).sqrt();
+                    Fold {
+                        point: continuer.point(&at_fold, &fold_tangent, fold_arclength)?,
+                        after: points.len() - 1,
+                        refined: true,
+                    }
+                }
+                // Not refined: the end of the step nearer the fold (smaller |dp/ds|) stands for it.
+                Err(_) if new_tangent[n + 1].abs() < slope_before.abs() => Fold {
+                    point: continuer.point(&corrected, &new_tangent, arclength + step_arclength)?,
+                    after: points.len() - 1,
+                    refined: false,
+                },
+                Err(_) => Fold { point: points[points.len() - 1].clone(), after: points.len() - 1, refined: false },
+            };
+            folds.push(fold);
+        }
+        arclength += step_arclength;
+        let point = continuer.point(&corrected, &new_tangent, arclength)?;
+        let amplitude = point.amplitude;
+        if amplitude < options.amplitude_range.0 || amplitude > options.amplitude_range.1 {
+            break StopReason::AmplitudeRange;
+        }
+        let iterations = corrected.iterations.max(1) as f64;
+        points.push(point);
+        z = corrected.z;
+        tangent = new_tangent;
+        h = (h * (options.target_iterations as f64 / iterations).clamp(0.5, 2.0)).min(options.max_step);
+    };
+    Ok(Branch { points, folds, stop })
+}
+
+fn validate(options: &ContinuationOptions, n: usize) -> Result<()> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    let s = options.scales;
+    if !(positive(options.min_step)
+        && options.min_step <= options.initial_step
+        && options.initial_step <= options.max_step
+        && options.max_step.is_finite())
+    {
+        return Err(NumericError::InvalidArgument {
+            what: "continuation steps",
+            reason: "need 0 < min_step ≤ initial_step ≤ max_step, all finite",
+        });
+    }
+    if !(positive(s.state) && positive(s.period) && positive(s.parameter)) {
+        return Err(NumericError::InvalidArgument {
+            what: "continuation scales",
+            reason: "must be positive and finite",
+        });
+    }
+    if options.target_iterations == 0 || options.max_points == 0 {
+        return Err(NumericError::InvalidArgument {
+            what: "continuation options",
+            reason: "target_iterations and max_points must be positive",
+        });
+    }
+    if let Amplitude::ComponentMax(i) = options.amplitude
+        && i >= n
+    {
+        return Err(NumericError::InvalidArgument {
+            what: "amplitude component",
+            reason: "exceeds the state dimension",
+        });
+    }
+    if options.parameter_range.0.is_nan()
+        || options.parameter_range.1.is_nan()
+        || options.amplitude_range.0.is_nan()
+        || options.amplitude_range.1.is_nan()
+    {
+        return Err(NumericError::NonFinite { what: "continuation ranges" });
+    }
+    Ok(())
+}
