@@ -113,7 +113,8 @@ impl PeriodicOrbit {
 /// [`NumericError::NewtonDidNotConverge`] when the criteria are not met within
 /// `max_iterations`; [`NumericError::SingularJacobian`] when the Newton matrix is singular (the
 /// multiplier 1 is not simple, or the iterate is at an equilibrium);
-/// [`NumericError::DegenerateOrbit`] when the guess is an equilibrium (`f(x̂₀) = 0`);
+/// [`NumericError::DegenerateOrbit`] when the guess is an equilibrium (`f(x̂₀) = 0`) or Newton
+/// converges to one (the orbit's extent is below `10³ · residual_tolerance · (1 + ‖x₀‖∞)`);
 /// input and integration errors as [`flow`].
 pub fn find_periodic_orbit<F: VectorField + ?Sized>(
     field: &F,
@@ -151,6 +152,11 @@ pub fn find_periodic_orbit<F: VectorField + ?Sized>(
         let scale = 1.0 + x0.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let z_scale = scale.max(1.0 + t);
         if residual <= options.residual_tolerance * scale && last_step <= options.step_tolerance * z_scale {
+            // An equilibrium on the phase hyperplane also solves G = 0 (for any T).
+            let extent = (&flow.range.max - &flow.range.min).amax();
+            if extent <= 1e3 * options.residual_tolerance * scale {
+                return Err(NumericError::DegenerateOrbit { reason: "Newton converged to an equilibrium" });
+            }
             return PeriodicOrbit::from_flow(&x0, t, parameter, flow, iteration);
         }
         if iteration == options.max_iterations {

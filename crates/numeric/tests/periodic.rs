@@ -340,3 +340,34 @@ fn bad_requests_are_typed_errors() {
         Err(NumericError::InvalidArgument { .. })
     ));
 }
+
+#[test]
+fn shooting_across_switching_surfaces_agrees_with_a_long_simulation() {
+    // Two methods: the period read off the surface crossings of a long simulation that has
+    // settled onto the stable cycle, and Newton shooting with event-located variational equations
+    // (started from the simulation's end, as a user would: Newton is undamped and needs a guess
+    // near the orbit).
+    let field = fields::StoppedVanDerPol { clearance: 1.0, stiffness: 4.0 };
+    let options = Dopri5Options { rtol: 1e-11, atol: 1e-13, ..Dopri5Options::default() };
+    let run = simulate(&field, &[0.5, 0.0], (0.0, 300.0), |_| 1.0, &options, |_| ControlFlow::Continue(())).unwrap();
+    let entries: Vec<f64> = run.events.iter().map(|e| e.time).collect();
+    let n = entries.len();
+    assert!(n > 50, "{n} crossings");
+    // Entries and exits alternate: one period is two crossings.
+    let simulated = entries[n - 1] - entries[n - 3];
+
+    let orbit =
+        find_periodic_orbit(&field, run.state.as_slice(), simulated * 1.02, 1.0, &ShootingOptions::default()).unwrap();
+    assert!(orbit.periodicity_residual < 1e-9);
+    assert!((simulated - orbit.period).abs() < 1e-8, "simulated {simulated} vs shooting {}", orbit.period);
+    // The trivial multiplier stays at 1 across the kinks only if Φ is right there.
+    assert!(orbit.multipliers.trivial_defect() < 1e-7, "|μ − 1| = {:e}", orbit.multipliers.trivial_defect());
+    assert!(orbit.multipliers.is_stable());
+    assert!(orbit.range.max[0] > 1.0, "the cycle must reach the surface");
+    // A guess near the equilibrium's side of the phase plane makes Newton converge to the
+    // equilibrium, which is refused, not returned as an orbit.
+    assert!(matches!(
+        find_periodic_orbit(&field, &[1.5, 0.0], 6.0, 1.0, &ShootingOptions::default()),
+        Err(NumericError::DegenerateOrbit { .. })
+    ));
+}

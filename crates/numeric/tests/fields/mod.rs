@@ -121,3 +121,37 @@ impl VectorField for VanDerPol {
         out[1] = (1.0 - x[0] * x[0]) * x[1];
     }
 }
+
+/// Van der Pol's oscillator with a one-sided spring: `x'' − μ(1 − x²)x' + x + k max(0, x − δ) = 0`,
+/// parameter `μ`; a stable cycle that crosses the switching surface `x = δ` twice per period.
+pub struct StoppedVanDerPol {
+    pub clearance: f64,
+    pub stiffness: f64,
+}
+
+impl VectorField for StoppedVanDerPol {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn evaluate(&self, x: &[f64], mu: f64, out: &mut [f64]) {
+        out[0] = x[1];
+        out[1] = mu * (1.0 - x[0] * x[0]) * x[1] - x[0] - self.stiffness * (x[0] - self.clearance).max(0.0);
+    }
+    fn jacobian(&self, x: &[f64], mu: f64, out: &mut DMatrix<f64>) {
+        let engaged = if x[0] > self.clearance { 1.0 } else { 0.0 };
+        out[(0, 0)] = 0.0;
+        out[(0, 1)] = 1.0;
+        out[(1, 0)] = -2.0 * mu * x[0] * x[1] - 1.0 - self.stiffness * engaged;
+        out[(1, 1)] = mu * (1.0 - x[0] * x[0]);
+    }
+    fn parameter_derivative(&self, x: &[f64], _mu: f64, out: &mut [f64]) {
+        out[0] = 0.0;
+        out[1] = (1.0 - x[0] * x[0]) * x[1];
+    }
+    fn switching_count(&self) -> usize {
+        1
+    }
+    fn switching(&self, x: &[f64], out: &mut [f64]) {
+        out[0] = x[0] - self.clearance;
+    }
+}
