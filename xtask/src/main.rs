@@ -11,10 +11,13 @@
 //!   to a vehicle file (see `analyze.rs`, which also documents the exit statuses).
 //! * `cargo xtask contact FILE [--json FILE]` — Hertz's contact ellipse and
 //!   Kalker's creep coefficients for one wheel–rail contact file.
+//! * `cargo xtask contact-geometry WHEEL.csv RAIL.csv --gauge MM --inclination 1:N --back-to-back MM
+//!   --rolling-radius MM [...]` — a wheelset on its track from two profiles (see `contact_geometry.rs`).
 
 mod analyze;
 mod conicity;
 mod contact;
+mod contact_geometry;
 mod output;
 
 use clap::{Parser, Subcommand};
@@ -60,6 +63,8 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// A wheelset on its track from a wheel and a rail profile: contact points, Δr, contact angles, λ, ε.
+    ContactGeometry(contact_geometry::ContactGeometryArgs),
 }
 
 /// Every file below `dir`, relative to it, sorted.
@@ -225,6 +230,7 @@ fn main() -> ExitCode {
         Command::Analyze(args) => return analyze::run(args),
         Command::Contact { file, json } => contact::run(&file, json.as_deref()),
         Command::Conicity { file, json, out } => conicity::run(&file, json, out),
+        Command::ContactGeometry(args) => contact_geometry::run(args),
     };
     match result {
         Ok(true) => ExitCode::SUCCESS,

@@ -52,14 +52,8 @@ impl Profile {
     /// # Errors
     /// The file cannot be read or is refused.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Profile, InputError> {
-        let path = path.as_ref();
-        let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| InputError {
-            source: source.clone(),
-            line: None,
-            message: format!("cannot be read: {e}"),
-        })?;
-        Profile::parse(&text, &source)
+        let t = table::read(path.as_ref(), KIND)?;
+        Ok(Profile { y: t.y, z: t.v })
     }
 
     /// From `(y, z)` points, validated like a file.
@@ -67,14 +61,13 @@ impl Profile {
     /// # Errors
     /// As [`Profile::parse`].
     pub fn from_points(points: &[(f64, f64)]) -> Result<Profile, InputError> {
-        let t = table::validate(
-            points.iter().map(|p| p.0).collect(),
-            points.iter().map(|p| p.1).collect(),
-            (1..=points.len()).collect(),
-            "points",
-            KIND,
-        )?;
+        let t = table::from_points(points, KIND)?;
         Ok(Profile { y: t.y, z: t.v })
+    }
+
+    /// The points `(y, z)`, `y` increasing.
+    pub fn points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.y.iter().copied().zip(self.z.iter().copied())
     }
 
     /// `z(y)`, or `None` outside the profile.
@@ -117,6 +110,9 @@ pub struct SideContact {
     pub contact_angle: f64,
 }
 
+/// How many merged nodes the sub-grid bracket may widen on each side of the discrete minimum.
+const BRACKET_WIDENING: usize = 8;
+
 /// The contact with the wheel shifted by `shift_mm` towards the field side, or `None` when the
 /// shifted wheel and the rail no longer overlap laterally.
 pub fn side_contact(wheel: &Profile, rail: &Profile, shift_mm: f64, rolling_radius_mm: f64) -> Option<SideContact> {
@@ -137,10 +133,19 @@ pub fn side_contact(wheel: &Profile, rail: &Profile, shift_mm: f64, rolling_radi
     let k = (0..gaps.len()).min_by(|&a, &b| gaps[a].total_cmp(&gaps[b]))?;
     // Sub-grid contact: where the surfaces' slopes match (the slopes interpolated to second
     // order, see `Profile::slope`), bracketed by the neighbours of the discrete minimum.
+    // The merged nodes may crowd the discrete minimum (a wheel node next to a rail node), so the
+    // bracket widens a few nodes outwards until the slope mismatch changes sign across it.
     let mut y_c = nodes[k];
     if k > 0 && k + 1 < nodes.len() {
         let mismatch = |y: f64| wheel.slope(y - shift_mm) - rail.slope(y);
-        let (mut a, mut b) = (nodes[k - 1], nodes[k + 1]);
+        let (mut i, mut j) = (k - 1, k + 1);
+        while mismatch(nodes[i]) >= 0.0 && i > 0 && k - i < BRACKET_WIDENING {
+            i -= 1;
+        }
+        while mismatch(nodes[j]) <= 0.0 && j + 1 < nodes.len() && j - k < BRACKET_WIDENING {
+            j += 1;
+        }
+        let (mut a, mut b) = (nodes[i], nodes[j]);
         if mismatch(a) < 0.0 && mismatch(b) > 0.0 {
             for _ in 0..80 {
                 let m = 0.5 * (a + b);

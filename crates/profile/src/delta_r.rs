@@ -35,14 +35,8 @@ impl DeltaR {
     /// # Errors
     /// The file cannot be read, or [`DeltaR::parse`] refuses it.
     pub fn from_file(path: impl AsRef<Path>) -> Result<DeltaR, InputError> {
-        let path = path.as_ref();
-        let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| InputError {
-            source: source.clone(),
-            line: None,
-            message: format!("cannot be read: {e}"),
-        })?;
-        DeltaR::parse(&text, &source)
+        let t = table::read(path.as_ref(), KIND)?;
+        Ok(DeltaR { y: t.y, dr: t.v, lines: t.lines })
     }
 
     /// From `(y, Δr)` points in millimetres, validated like a file (the "line" of a
@@ -51,13 +45,7 @@ impl DeltaR {
     /// # Errors
     /// As [`DeltaR::parse`].
     pub fn from_points(points: &[(f64, f64)]) -> Result<DeltaR, InputError> {
-        let t = table::validate(
-            points.iter().map(|p| p.0).collect(),
-            points.iter().map(|p| p.1).collect(),
-            (1..=points.len()).collect(),
-            "points",
-            KIND,
-        )?;
+        let t = table::from_points(points, KIND)?;
         Ok(DeltaR { y: t.y, dr: t.v, lines: t.lines })
     }
 

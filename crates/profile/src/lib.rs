@@ -16,7 +16,10 @@
 //!   (CSV `y_mm,z_mm`), the contact point on each side for each lateral displacement
 //!   (both wheels kept in contact, the roll angle that needs), `Δr(y)`, contact angles,
 //!   rolling radii, and the linearised `λ` and `ε` (checked against raildyn's derivation
-//!   for two circular arcs).
+//!   for two circular arcs);
+//! * **a wheelset on its track** ([`geometry`]): the profiles placed by gauge, rail inclination
+//!   and back-to-back distance, contact without roll and with the roll that keeps both wheels in
+//!   contact, the gravitational stiffness from the contact angles.
 //!
 //! Assumptions: a wheelset without inertia (pure rolling, small yaw), contact
 //! points `2e` apart, nominal rolling radius `r₀`; the result does not depend
@@ -44,6 +47,7 @@
 pub mod conicity;
 pub mod contact;
 mod delta_r;
+pub mod geometry;
 mod quadrature;
 mod table;
 

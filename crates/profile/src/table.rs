@@ -15,6 +15,10 @@
 //!   span (values about 1000 times too small) is taken to be in metres and refused.
 
 use std::fmt;
+use std::path::Path;
+
+/// Largest table file read, in bytes: a profile or Δr table needs a few kilobytes.
+pub const MAX_TABLE_BYTES: u64 = 1 << 20;
 
 /// A problem with an input file or text: where it is and what is wrong.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +62,34 @@ pub(crate) struct Table {
 
 fn fmt_num(x: f64) -> String {
     format!("{x}")
+}
+
+/// Reads and parses a table file; an oversized file is refused before it is read.
+pub(crate) fn read(path: &Path, kind: TableKind) -> Result<Table, InputError> {
+    let source = path.display().to_string();
+    let fail = |message: String| InputError { source: source.clone(), line: None, message };
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.is_file()
+        && meta.len() > MAX_TABLE_BYTES
+    {
+        return Err(fail(format!(
+            "is {} bytes; a table is read only up to {MAX_TABLE_BYTES} bytes (a profile needs a few kilobytes)",
+            meta.len()
+        )));
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot be read: {e}")))?;
+    parse(&text, &source, kind)
+}
+
+/// Validates `(y, value)` points given in code (the "line" of a problem is the 1-based point index).
+pub(crate) fn from_points(points: &[(f64, f64)], kind: TableKind) -> Result<Table, InputError> {
+    validate(
+        points.iter().map(|p| p.0).collect(),
+        points.iter().map(|p| p.1).collect(),
+        (1..=points.len()).collect(),
+        "points",
+        kind,
+    )
 }
 
 pub(crate) fn parse(text: &str, source: &str, kind: TableKind) -> Result<Table, InputError> {

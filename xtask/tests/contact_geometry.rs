@@ -1,0 +1,137 @@
+//! `cargo xtask contact-geometry`: two circular arcs written as profile files, placed by gauge,
+//! inclination and back-to-back distance, give Wickens' λ = Rδ₀/(R − R′), ε = l/(R − R′) and the
+//! gravitational stiffness per axle load 1/(R − R′) (to O(δ₀²)); the report folder holds the Δr
+//! tables, which `cargo xtask conicity` reads; bad track values are refused with a sentence.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
+}
+
+fn xtask(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_xtask")).args(args).current_dir(root()).output().expect("xtask runs")
+}
+
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("railstab-cg-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("scratch dir");
+    dir
+}
+
+const R: f64 = 300.0;
+const R_RAIL: f64 = 150.0;
+const DELTA0: f64 = 0.05;
+const GAUGE: f64 = 1435.0;
+const B2B: f64 = 1360.0;
+
+/// The rail head arc (top at the origin) and the tread arc touching it at δ₀, as CSV files.
+fn write_arcs(dir: &Path) -> (PathBuf, PathBuf) {
+    let grid = |from: f64, to: f64| (0..=((to - from) / 0.1).round() as i64).map(move |k| from + k as f64 * 0.1);
+    let mut rail = String::from("# rail head arc R' = 150 mm\ny_mm,z_mm\n");
+    for y in grid(-70.0, 70.0) {
+        rail.push_str(&format!("{y},{}\n", (R_RAIL * R_RAIL - y * y).sqrt() - R_RAIL));
+    }
+    let y_gauge = -(R_RAIL * R_RAIL - (R_RAIL - 14.0f64).powi(2)).sqrt();
+    let p = -R_RAIL * DELTA0.sin();
+    let centre = (R - R_RAIL) * DELTA0.sin();
+    let height = |y: f64| (R * R - (y - centre).powi(2)).sqrt();
+    let u_contact = 0.5 * (GAUGE - B2B) + p - y_gauge;
+    let mut wheel = String::from("# tread arc R = 300 mm, z = 0 at the nominal rolling circle\ny_mm,z_mm\n");
+    for u in grid(u_contact - 30.0, u_contact + 30.0) {
+        wheel.push_str(&format!("{u},{}\n", height(u - u_contact + p) - height(p)));
+    }
+    let (w, r) = (dir.join("wheel.csv"), dir.join("rail.csv"));
+    std::fs::write(&w, wheel).expect("write");
+    std::fs::write(&r, rail).expect("write");
+    (w, r)
+}
+
+#[test]
+fn two_arcs_give_the_papers_closed_forms() {
+    let dir = scratch("arcs");
+    let (wheel, rail) = write_arcs(&dir);
+    let (out, json) = (dir.join("report"), dir.join("cg.json"));
+    let run = xtask(&[
+        "contact-geometry",
+        wheel.to_str().unwrap(),
+        rail.to_str().unwrap(),
+        "--gauge",
+        "1435",
+        "--inclination",
+        "0",
+        "--back-to-back",
+        "1360",
+        "--rolling-radius",
+        "460",
+        "--range",
+        "5",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("JSON");
+    let rigid = &j["modes"][0];
+    assert_eq!(rigid["mode"], "no_roll");
+    let l = rigid["half_contact_distance_mm"].as_f64().expect("l");
+    for (key, expected) in [
+        ("conicity", R * DELTA0 / (R - R_RAIL)),
+        ("epsilon", l / (R - R_RAIL)),
+        ("gravitational_stiffness_per_load_per_mm", 1.0 / (R - R_RAIL)),
+    ] {
+        let x = rigid[key].as_f64().expect(key);
+        assert!((x / expected - 1.0).abs() < 2.0 * DELTA0 * DELTA0, "{key}: {x} vs {expected}");
+    }
+    for name in ["report.md", "delta-r.svg", "contact-angles.svg", "delta-r-no-roll.csv", "delta-r-roll.csv"] {
+        assert!(out.join(name).is_file(), "{name}");
+    }
+    // The Δr table is an input of `cargo xtask conicity`, and its small-amplitude tan γe is λ.
+    let conicity_json = dir.join("conicity.json");
+    let c = xtask(&[
+        "conicity",
+        out.join("delta-r-no-roll.csv").to_str().unwrap(),
+        "--json",
+        conicity_json.to_str().unwrap(),
+        "--out",
+        dir.join("conicity").to_str().unwrap(),
+    ]);
+    assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stderr));
+    let c: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&conicity_json).expect("json")).unwrap();
+    let first = c["equivalent_conicity"][0].as_f64().expect("tan γe at 0.1 mm");
+    let lambda = rigid["conicity"].as_f64().unwrap();
+    assert!((first / lambda - 1.0).abs() < 1e-3, "{first} vs {lambda}");
+}
+
+#[test]
+fn bad_track_values_are_refused() {
+    let dir = scratch("bad");
+    let (wheel, rail) = write_arcs(&dir);
+    let base = |b2b: &str, inclination: &str| {
+        xtask(&[
+            "contact-geometry",
+            wheel.to_str().unwrap(),
+            rail.to_str().unwrap(),
+            "--gauge",
+            "1435",
+            "--inclination",
+            inclination,
+            "--back-to-back",
+            b2b,
+            "--rolling-radius",
+            "460",
+            "--out",
+            dir.join("r").to_str().unwrap(),
+        ])
+    };
+    let run = base("1500", "0");
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{err}");
+    assert!(err.contains("back-to-back") && err.contains("1500"), "{err}");
+    let run = base("1360", "forty");
+    assert!(String::from_utf8_lossy(&run.stderr).contains("1:N"));
+    assert!(!dir.join("r").exists(), "nothing written");
+}
