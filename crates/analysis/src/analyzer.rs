@@ -78,6 +78,37 @@ fn file_keys(g: &raildyn::Group) -> String {
         .join(", ")
 }
 
+/// Inputs at least this many orders of magnitude from 1 (in the file's units) are named as out of
+/// range when a sensitivity overflows: no vehicle has such a value, and the products of two of them
+/// that the derivatives of the Hurwitz condition form leave double precision (|x| < 1.8e308).
+const OUT_OF_RANGE_DECADES: f64 = 100.0;
+const OUT_OF_RANGE: &str = "out of range:";
+
+/// The message for a sensitivity that is not finite: the inputs that are out of range, with their
+/// values, or (when none is) the groups' span.
+fn sensitivity_overflow(spec: &VehicleSpec, b: &Bindings, key: &VehicleKey) -> String {
+    let extreme: Vec<String> = PARAMETERS
+        .iter()
+        .filter(|(p, _)| *p != "V0" && b.contains_key(*p))
+        .filter_map(|(_, k)| spec.value(*k).map(|x| (k, x)))
+        .filter(|(_, x)| x.is_finite() && *x != 0.0 && x.abs().log10().abs() >= OUT_OF_RANGE_DECADES)
+        .map(|(k, x)| format!("{} = {x:e}", k.name()))
+        .collect();
+    let cause = format!("the sensitivity of the critical speed to {} overflows double precision", key.name());
+    match extreme.as_slice() {
+        [] => format!("{cause} for this vehicle; check the vehicle's values"),
+        [one] => format!(
+            "{one} is {OUT_OF_RANGE} a value {OUT_OF_RANGE_DECADES} or more orders of magnitude from 1 in the \
+             file's units is no vehicle's, and with it {cause}"
+        ),
+        [rest @ .., last] => format!(
+            "{} and {last} are {OUT_OF_RANGE} values {OUT_OF_RANGE_DECADES} or more orders of magnitude from 1 in \
+             the file's units are no vehicle's, and with them {cause}",
+            rest.join(", ")
+        ),
+    }
+}
+
 /// The prepared, symbolic side of an analysis of one kind of model.
 pub struct Analyzer {
     model: Model,
@@ -521,7 +552,10 @@ impl Analyzer {
         }
         let b = self.checked_groups(spec)?;
         // Failures past this point come from extreme, ill-conditioned values: say which.
-        let a = self.analyze_with(spec, &b, options).map_err(|e| format!("{e}; {}", self.conditioning_hint(&b)))?;
+        // (A message that already names the out-of-range inputs needs no hint about the groups.)
+        let a = self
+            .analyze_with(spec, &b, options)
+            .map_err(|e| if e.contains(OUT_OF_RANGE) { e } else { format!("{e}; {}", self.conditioning_hint(&b)) })?;
         if let Some(name) = a.non_finite() {
             return Err(format!(
                 "the {name} of this vehicle is not a finite number (its values are outside the range the analysis \
@@ -749,10 +783,7 @@ impl Analyzer {
             // Terms that cancel to rounding level give exactly 0, not ±1e-16.
             let s = if sum.abs() <= 1e-12 * size { 0.0 } else { s };
             if !s.is_finite() {
-                return Err(format!(
-                    "the sensitivity of the critical speed to {} overflows for this vehicle",
-                    key.name()
-                ));
+                return Err(sensitivity_overflow(spec, b, key));
             }
             sensitivities.insert(key.name().to_owned(), s);
             let value = b[*p];

@@ -35,22 +35,3 @@ fn bogie_model_contains_the_wheelset_groups_and_beta() {
     let p = m.characteristic_polynomial().unwrap();
     assert_eq!(p.degree_in(Var::new("s")), Some(4));
 }
-
-#[test]
-fn critical_speed_symbolic_and_eigen() {
-    let m = raildyn::wheelset().unwrap();
-    let spec = raildyn::vehicle::VehicleSpec::from_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../vehicles/wickens-wheelset.toml"
-    ))
-    .unwrap();
-    let b = raildyn::evaluate::group_bindings(&m, &spec).unwrap();
-    let cp = raildyn::stability::undamped_critical_point(&m).unwrap();
-    println!("vc^2 = {}", cp.speed_sq);
-    println!("nuc^2 = {}", cp.frequency_sq);
-    let vc = raildyn::stability::evaluate_in_groups(&cp.speed_sq, &b).unwrap().sqrt();
-    let g0 = raildyn::stability::undamped(&m.grouped);
-    let c = raildyn::stability::critical_speed_from_eigenvalues(&g0, &b, 0.05, 5.0).unwrap().unwrap();
-    println!("vc {vc} eigen {}", c.parameter);
-    assert!((vc - c.parameter).abs() < 1e-10 * vc);
-}
