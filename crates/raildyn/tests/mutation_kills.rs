@@ -1,0 +1,133 @@
+//! Checks written for mutants that survived `cargo mutants` (see docs/mutation-testing.md).
+//!
+//! Each compares the pipeline with something it is not built from: here rigid-body kinematics.
+//! A point at longitudinal offset `x` on a body with lateral displacement `y` and yaw `ψ` moves
+//! laterally by `y + xψ`. So a wheelset carried at offset `a`, or a connection attached at `x = a`
+//! on the upper body, must act exactly like one at offset 0 seen through the change of coordinates
+//! `T = [[1, a], [0, 1]]` on that body's `(y, ψ)`: the stiffness and damping parts of `P(p)` are
+//! congruent, `K(a) = Tᵀ K(0) T` (the mass part, the bodies' own `diag(m, I)`, does not move).
+//! The pipeline's own symmetric vehicles (wheelsets at ±b) cannot tell `y + xψ` from `y − xψ`;
+//! a single offset point can.
+
+use algebra::{Matrix, RatFunc, Var};
+use raildyn::Derivation;
+use raildyn::assembly::{Anchor, Assembly, Body, Connection, Coordinates, StepIds, derive};
+use raildyn::derivation::{coefficient, int, sym};
+use raildyn::model::contact_geometry;
+
+fn steps() -> StepIds {
+    StepIds {
+        creepages: "T-CREEPAGES",
+        rail_forces: "T-RAIL-FORCES",
+        lagrange: "T-LAGRANGE",
+        physical: "T-PHYSICAL",
+        lagrange_title: "Lagrange",
+        lagrange_input: "test assembly".into(),
+    }
+}
+
+fn body(name: &str, index: usize, wheelsets_on_rails: Vec<RatFunc>) -> Body {
+    Body {
+        name: name.into(),
+        description: name.into(),
+        mass: sym(&format!("m_{name}")),
+        yaw_inertia: sym(&format!("I_{name}")),
+        lateral: 2 * index,
+        yaw: 2 * index + 1,
+        wheelsets_on_rails,
+    }
+}
+
+/// `P(p)` of an assembly, through the pipeline.
+fn physical(assembly: &Assembly) -> Matrix<RatFunc> {
+    let mut derivation = Derivation::default();
+    let contact = contact_geometry(&mut derivation).expect("contact geometry");
+    derive(assembly, &contact, &mut derivation).expect("derivation").physical
+}
+
+/// The part of `P(p)` free of `p²` (stiffness + p·damping).
+fn without_mass(m: &Matrix<RatFunc>) -> Matrix<RatFunc> {
+    let p = Var::new("p");
+    m.map(|e| {
+        let c2 = coefficient(e, p, 2).expect("polynomial in p");
+        e - &(&c2 * &(&sym("p") * &sym("p")))
+    })
+}
+
+/// `T` on the `(y, ψ)` of body `index` of an `n`-coordinate assembly: `y ↦ y + aψ`.
+fn offset_transform(n: usize, index: usize, a: &RatFunc) -> Matrix<RatFunc> {
+    let mut t = Matrix::identity(n);
+    t.set(2 * index, 2 * index + 1, a.clone());
+    t
+}
+
+fn congruent(m: &Matrix<RatFunc>, t: &Matrix<RatFunc>) -> Matrix<RatFunc> {
+    t.transpose().mul(m).expect("sizes").mul(t).expect("sizes")
+}
+
+#[test]
+fn a_wheelset_carried_at_an_offset_moves_with_y_plus_x_psi() {
+    let a = &int(3) * &sym("b");
+    let one = |offset: RatFunc| Assembly {
+        kind: "offset_wheelset",
+        coordinates: Coordinates::named(&["y", "psi"]),
+        bodies: vec![body("w", 0, vec![offset])],
+        connections: Vec::new(),
+        steps: steps(),
+    };
+    let at_offset = without_mass(&physical(&one(a.clone())));
+    let centred = without_mass(&physical(&one(int(0))));
+    let expected = congruent(&centred, &offset_transform(2, 0, &a));
+    for i in 0..2 {
+        for k in 0..2 {
+            assert_eq!(at_offset.get(i, k), expected.get(i, k), "entry ({i},{k}) of P(p) − p²M");
+        }
+    }
+    // The offset couples yaw to the lateral creep force: the check is not vacuous.
+    assert_ne!(at_offset.get(0, 1), centred.get(0, 1));
+}
+
+#[test]
+fn a_connection_attached_at_x_on_the_upper_body_deflects_with_y_plus_x_psi() {
+    let a = sym("a");
+    let pair = |at: RatFunc| Assembly {
+        kind: "offset_connection",
+        coordinates: Coordinates::named(&["y_u", "psi_u", "y_l", "psi_l"]),
+        bodies: vec![body("u", 0, Vec::new()), body("l", 1, Vec::new())],
+        connections: vec![Connection {
+            upper: Anchor::Body(0),
+            lower: 1,
+            at,
+            half_span: sym("h"),
+            k_longitudinal: sym("kx"),
+            c_longitudinal: sym("cx"),
+            k_lateral: sym("ky"),
+            c_lateral: sym("cy"),
+        }],
+        steps: steps(),
+    };
+    let attached = without_mass(&physical(&pair(a.clone())));
+    let centred = without_mass(&physical(&pair(int(0))));
+    let expected = congruent(&centred, &offset_transform(4, 0, &a));
+    for i in 0..4 {
+        for k in 0..4 {
+            assert_eq!(attached.get(i, k), expected.get(i, k), "entry ({i},{k}) of P(p) − p²M");
+        }
+    }
+    // By hand: V ∋ 2 · ½ k_y (y_l − y_u − aψ_u)², so ∂²V/∂y_l∂ψ_u = −2 k_y a.
+    let by_hand = -&(&(&int(2) * &sym("ky")) * &a);
+    assert_eq!(&coefficient(attached.get(2, 1), Var::new("p"), 0).expect("p⁰"), &by_hand);
+}
+
+#[test]
+fn exact_decimal_is_the_decimal_written_including_its_sign() {
+    use algebra::Rational;
+    use raildyn::system::exact_decimal;
+    // −0.1 is exactly −1/10 (not the binary double nearest to it), and so on.
+    let cases = [(-0.1, -1, 10), (0.1, 1, 10), (-2.5e-3, -1, 400), (-3.0e6, -3_000_000, 1)];
+    for (x, num, den) in cases {
+        assert_eq!(exact_decimal(x), Rational::new(num, den), "{x}");
+        assert_eq!(exact_decimal(x).map(|r| r.to_f64()), Some(x), "{x} reads back");
+    }
+    assert_eq!(exact_decimal(f64::NAN), None);
+}
