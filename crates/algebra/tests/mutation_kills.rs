@@ -22,7 +22,7 @@ fn product(a: &[i128], b: &[i128]) -> Vec<BigInt> {
 fn last_hurwitz_minor_of_a_cubic_with_huge_coefficients_is_the_closed_form() {
     // f(s) = c₃s³ + c₂s² + c₁s + c₀ has Δ₂ = c₂c₁ − c₃c₀. With coefficients near 2⁴⁵ the minor's
     // coefficients reach about 2⁹⁰, more than one of the modular routine's primes (< 2⁶⁴) holds:
-    // the Hadamard bound must ask for enough primes, or the result is the residue of the right one.
+    // the number of primes must cover them, or the result is the residue of the right one.
     let c3 = [3_i128];
     let c2 = [35_184_372_088_891, -35_184_372_088_899];
     let c1 = [-35_184_372_088_833, 35_184_372_088_877];
@@ -34,4 +34,14 @@ fn last_hurwitz_minor_of_a_cubic_with_huge_coefficients_is_the_closed_form() {
     }
     assert_eq!(got, IntPoly::new(expected.clone()), "Δ₂ = c₂c₁ − c₃c₀");
     assert!(expected.iter().any(|c| c.bits() > 88), "the case needs more than one prime");
+}
+
+#[test]
+fn last_hurwitz_minor_at_hadamards_bound_is_exact() {
+    // The Hurwitz matrix of x s³ + x s² − x s + x is [[x, x], [x, −x]]: its rows are orthogonal and of
+    // equal length, so |Δ₂| = 2x² attains Hadamard's bound. With x = 2³¹ − 1, 2x² ≈ 2⁶³ exceeds half of
+    // one prime (< 2⁶²): the number of primes must follow the bound with its margin, not less.
+    let x: i128 = (1 << 31) - 1;
+    let got = last_hurwitz_minor(&[int_poly(&[x]), int_poly(&[-x]), int_poly(&[x]), int_poly(&[x])]);
+    assert_eq!(got, int_poly(&[-2 * x * x]), "Δ₂ = a₁a₂ − a₀a₃ = −x² − x²");
 }
