@@ -166,6 +166,10 @@ pub struct Claim {
     /// multi-step result.
     #[serde(default)]
     pub steps: Vec<String>,
+    /// Assumptions (IDs of the ledger's list) this claim rests on beyond those that apply to all
+    /// claims or follow from `large` (e.g. `A5` for a statement the paper makes for large creep).
+    #[serde(default)]
+    pub rests_on: Vec<String>,
     /// Why the claim cannot be checked here (then it is `not-checkable`).
     #[serde(default)]
     pub not_checkable: String,
@@ -184,6 +188,9 @@ pub fn parse(text: &str) -> Result<Ledger, String> {
     for c in &ledger.claims {
         if !seen.insert(c.id.as_str()) {
             return Err(format!("claim ID {} is used twice", c.id));
+        }
+        if let Some(a) = c.rests_on.iter().find(|a| !ledger.assumptions.iter().any(|x| &x.id == *a)) {
+            return Err(format!("claim {}: `rests_on` names {a}, which is not in the list of assumptions", c.id));
         }
         if !c.not_checkable.is_empty() {
             continue;

@@ -146,7 +146,11 @@ pub fn run(inputs: &Inputs) -> Result<Verification, String> {
                 r.assumptions = ledger
                     .assumptions
                     .iter()
-                    .filter(|a| a.applies == "all" || (a.applies == "large-creep" && !claim.large.is_empty()))
+                    .filter(|a| {
+                        a.applies == "all"
+                            || (a.applies == "large-creep" && !claim.large.is_empty())
+                            || claim.rests_on.contains(&a.id)
+                    })
                     .map(|a| a.id.clone())
                     .collect();
                 results.push(r)

@@ -146,7 +146,7 @@ fn hertz_relation(ctx: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<b
     ));
     r.checks.push(format!(
         "printed right-hand side: {} ft³ (curvature sum 1/R + 1/R′ + 1/r₀ = {} ft⁻¹); with the concave tread's curvature signed, 1/r₀ + 1/R′ − 1/R = {} ft⁻¹: {} ft³, relative difference {}",
-        sig(as_printed, 6), sig(sum_printed, 6), sig(sum_signed, 6), sig(signed, 6), sig(rel(signed, derived).max(1e-300), 2)
+        sig(as_printed, 6), sig(sum_printed, 6), sig(sum_signed, 6), sig(signed, 6), super::show_relative(rel(signed, derived))
     ));
     let holds = rel(as_printed, derived) < 1e-9;
     if !holds && rel(signed, derived) < 1e-9 {
@@ -205,7 +205,7 @@ fn circular(claim: &Claim, r: &mut ClaimResult, lateral: bool) -> Result<bool, S
     r.rel_error = Some(worst);
     r.checks.push(format!(
         "Johnson's theory (adhesion circle tangent at the leading edge; its displacement field checked against Cerruti's solution) gives {} = π(4 − {})/16 = the printed form at σ = 0, 0.25, 0.3, 0.5 to {}",
-        if lateral { "ψ₁" } else { "Φ" }, if lateral { "σ" } else { "3σ" }, sig(worst.max(1e-300), 2)
+        if lateral { "ψ₁" } else { "Φ" }, if lateral { "σ" } else { "3σ" }, super::show_relative(worst)
     ));
     r.checks.push(format!(
         "against Kalker's exact linear theory (Φ = π/C{} of Kalker 1990, Table E.3, a/b = 1): {}; the approximate theory's coefficient is that much too stiff",

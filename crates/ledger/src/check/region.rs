@@ -15,17 +15,20 @@ use raildyn::evaluate::Bindings;
 use raildyn::stability::{critical_speed_from_eigenvalues, state_matrix, undamped};
 
 /// The groups that define a point of the undamped wheelset model (the matrix of eq. 11).
-const WHEELSET_GROUPS: &[&str] = &["mu", "mu_p", "alpha", "j", "eps1", "eps2bb"];
+pub(super) const WHEELSET_GROUPS: &[&str] = &["mu", "mu_p", "alpha", "j", "eps1", "eps2bb"];
+/// The independent groups of the undamped bogie model (eq. 41); μ̄ = μ + μ′β² follows from them.
+pub(super) const BOGIE_GROUPS: &[&str] = &["mu", "mu_p", "alpha", "gamma", "jbar", "eps1s", "eps2s"];
 /// Half-width of the box around the example, and the number and seed of its samples.
 const BOX_HALF_WIDTH: f64 = 0.5;
 const SAMPLES: usize = 200;
 const SEED: u64 = 1965;
 
 /// SplitMix64: a small deterministic generator, so that a region check is reproducible.
-struct SplitMix(u64);
+pub(crate) struct SplitMix(pub(crate) u64);
 
 impl SplitMix {
-    fn unit(&mut self) -> f64 {
+    /// The next number, uniform in [0, 1) (53 bits).
+    pub(crate) fn unit(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -34,51 +37,139 @@ impl SplitMix {
     }
 }
 
-/// Samples of the box: every wheelset group scaled by an independent factor uniform in
-/// [1 − h, 1 + h]; groups listed in `wide` instead by a log-uniform factor in [lo, hi].
-fn samples(base: &Bindings, wide: &[(&str, f64, f64)]) -> Vec<Bindings> {
-    let mut rng = SplitMix(SEED);
-    (0..SAMPLES)
-        .map(|_| {
-            let mut b = base.clone();
-            for g in WHEELSET_GROUPS {
-                let u = rng.unit();
-                let factor = match wide.iter().find(|w| w.0 == *g) {
-                    Some(&(_, lo, hi)) => (lo.ln() + (hi.ln() - lo.ln()) * u).exp(),
-                    None => 1.0 - BOX_HALF_WIDTH + 2.0 * BOX_HALF_WIDTH * u,
-                };
-                if let Some(x) = b.get_mut(*g) {
-                    *x *= factor;
-                }
-            }
-            b
-        })
-        .collect()
+/// A seeded box of parameter space around a base point: every listed group scaled by an
+/// independent factor uniform in [1 − h, 1 + h]; groups listed in `wide` instead by a log-uniform
+/// factor in [lo, hi]. A group the base point does not bind is left out.
+pub(super) struct Region<'a> {
+    /// The groups that are varied.
+    pub groups: &'a [&'a str],
+    /// Groups varied log-uniformly over a wide range instead: (name, lo, hi).
+    pub wide: &'a [(&'a str, f64, f64)],
+    /// Half-width h of the uniform factors.
+    pub half_width: f64,
+    /// Number of samples.
+    pub count: usize,
+    /// Seed of the generator.
+    pub seed: u64,
 }
 
-fn describe_box(wide: &[(&str, f64, f64)]) -> String {
-    let mut out = format!(
-        "{SAMPLES} seeded samples (seed {SEED}) of the box ±{}% around the example in μ, μ′, α, j, ε₁, ε̄̄₂",
-        100.0 * BOX_HALF_WIDTH
-    );
-    for (g, lo, hi) in wide {
-        out.push_str(&format!(", {g} × [{lo}, {hi}] log-uniform"));
+impl<'a> Region<'a> {
+    /// The box of ±50 % around the wheelset example in the groups of eq. (11), 200 samples, seed 1965.
+    pub(super) fn wheelset(wide: &'a [(&'a str, f64, f64)]) -> Region<'a> {
+        Region { groups: WHEELSET_GROUPS, wide, half_width: BOX_HALF_WIDTH, count: SAMPLES, seed: SEED }
     }
-    out
+
+    /// The same box around the bogie example in the groups of eq. (41).
+    pub(super) fn bogie(wide: &'a [(&'a str, f64, f64)]) -> Region<'a> {
+        Region { groups: BOGIE_GROUPS, ..Region::wheelset(wide) }
+    }
+
+    /// The factor of one group for a uniform number `u` in [0, 1).
+    fn factor(&self, group: &str, u: f64) -> f64 {
+        match self.wide.iter().find(|w| w.0 == group) {
+            Some(&(_, lo, hi)) => (lo.ln() + (hi.ln() - lo.ln()) * u).exp(),
+            None => 1.0 - self.half_width + 2.0 * self.half_width * u,
+        }
+    }
+
+    /// The samples, in a fixed order (the same for the same seed).
+    pub(super) fn points(&self, base: &Bindings) -> Vec<Bindings> {
+        let mut rng = SplitMix(self.seed);
+        (0..self.count)
+            .map(|_| {
+                let mut b = base.clone();
+                for g in self.groups {
+                    let u = rng.unit();
+                    if let Some(x) = b.get_mut(*g) {
+                        *x *= self.factor(g, u);
+                    }
+                }
+                // A group defined by others is recomputed from them.
+                if b.contains_key("mubar") && b.contains_key("beta") {
+                    let mubar = b["mu"] + b["mu_p"] * b["beta"] * b["beta"];
+                    b.insert("mubar".into(), mubar);
+                }
+                b
+            })
+            .collect()
+    }
+
+    /// What the region is, for a check line.
+    pub(super) fn describe(&self) -> String {
+        let names: Vec<String> = self.groups.iter().map(|g| group_name(g)).collect();
+        let mut out = format!(
+            "{} seeded samples (seed {}) of the box ±{}% around the example in {}",
+            self.count,
+            self.seed,
+            100.0 * self.half_width,
+            names.join(", ")
+        );
+        if self.groups.contains(&"gamma") {
+            out.push_str(" (μ̄ = μ + μ′β² recomputed)");
+        }
+        for (g, lo, hi) in self.wide {
+            out.push_str(&format!(", {} × [{lo}, {hi}] log-uniform", group_name(g)));
+        }
+        out
+    }
 }
 
-fn eval(ctx: &Context, name: &str, b: &Bindings, extra: &[(&str, f64)]) -> Result<f64, String> {
+/// The printed name of a group.
+fn group_name(g: &str) -> String {
+    match g {
+        "mu" => "μ",
+        "mu_p" => "μ′",
+        "alpha" => "α",
+        "eps1" => "ε₁",
+        "eps2bb" => "ε̄̄₂",
+        "gamma" => "γ",
+        "jbar" => "j̄",
+        "eps1s" => "ε₁*",
+        "eps2s" => "ε₂*",
+        other => other,
+    }
+    .to_owned()
+}
+
+/// Samples of the wheelset box (see [`Region::wheelset`]).
+pub(super) fn samples(base: &Bindings, wide: &[(&str, f64, f64)]) -> Vec<Bindings> {
+    Region::wheelset(wide).points(base)
+}
+
+/// The description of the wheelset box.
+pub(super) fn describe_box(wide: &[(&str, f64, f64)]) -> String {
+    Region::wheelset(wide).describe()
+}
+
+pub(super) fn eval(ctx: &Context, name: &str, b: &Bindings, extra: &[(&str, f64)]) -> Result<f64, String> {
     let e = ctx.scalar(name)?;
     e.eval_f64(&|v: Var| extra.iter().find(|x| x.0 == v.name()).map(|x| x.1).or_else(|| b.get(v.name()).copied()))
         .map_err(|e| format!("{name}: {e}"))
 }
 
-fn fraction(n: usize, total: usize) -> String {
-    format!("{n}/{total} ({}%)", sig(100.0 * n as f64 / total.max(1) as f64, 3))
+/// `n` of `total` samples, with the 95 % confidence bounds on the fraction of the whole region that
+/// they imply: exact (Clopper–Pearson) when all or none hold, Wilson's interval otherwise.
+pub(super) fn fraction(n: usize, total: usize) -> String {
+    if total == 0 {
+        return "no samples (0/0)".to_owned();
+    }
+    let pct = |x: f64| sig(100.0 * x, 3);
+    let head = format!("{n}/{total} ({}%", pct(n as f64 / total as f64));
+    let (nn, p) = (total as f64, n as f64 / total as f64);
+    if n == total {
+        format!("{head}; at least {}% of the region at 95% confidence)", pct(0.05f64.powf(1.0 / nn)))
+    } else if n == 0 {
+        format!("{head}; at most {}% of the region at 95% confidence)", pct(1.0 - 0.05f64.powf(1.0 / nn)))
+    } else {
+        let z = 1.959_963_984_540_054f64;
+        let centre = (p + z * z / (2.0 * nn)) / (1.0 + z * z / nn);
+        let half = z * (p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)).sqrt() / (1.0 + z * z / nn);
+        format!("{head}; {}–{}% of the region at 95% confidence)", pct(centre - half), pct(centre + half))
+    }
 }
 
 /// The phase angle θ (degrees) of the critical mode at `b`, from the derived Φ₁/Φ₂.
-fn theta(ctx: &Context, b: &Bindings) -> Result<f64, String> {
+pub(super) fn theta(ctx: &Context, b: &Bindings) -> Result<f64, String> {
     let nu = eval(ctx, "wheelset.nuc_sq", b, &[])?.sqrt();
     let w = eval(ctx, "wheelset.wc_sq", b, &[])?.sqrt();
     let re = eval(ctx, "wheelset.phi_ratio_re", b, &[("nu", nu), ("w", w)])?;
@@ -141,41 +232,26 @@ pub(super) fn theta_both_branches(ctx: &Context, _: &Claim, r: &mut ClaimResult)
 /// and stabilising if ε̄̄₂ > ε₁/j, for v₀ (the paper's condition: large creep, v₀ ≈ v_c) and for v_c.
 pub(super) fn creep_ratio_both_branches(ctx: &Context, _: &Claim, r: &mut ClaimResult) -> Result<bool, String> {
     let wide = [("eps1", 0.1, 30.0)];
-    let region = samples(&ctx.wheelset.raw, &wide);
-    let (mut n, mut v0_ok, mut exact_ok, mut exact_n) = ([0usize; 2], [0usize; 2], [0usize; 2], [0usize; 2]);
-    for b in &region {
-        let branch = usize::from(b["eps2bb"] > b["eps1"] / b["j"]);
-        let more = scaled(b, &["mu"], 1.05);
-        let up = |name: &str| -> Result<Option<bool>, String> {
-            let (base, after) = (eval(ctx, name, b, &[])?, eval(ctx, name, &more, &[])?);
-            Ok((base > 0.0 && after > 0.0).then_some(after > base))
-        };
-        n[branch] += 1;
-        // Branch 0 (ε₁/j > ε̄̄₂): the speed must fall; branch 1: it must rise.
-        if up("wheelset.v0_sq")? == Some(branch == 1) {
-            v0_ok[branch] += 1;
-        }
-        if let Some(rises) = up("wheelset.vc_sq")? {
-            exact_n[branch] += 1;
-            exact_ok[branch] += usize::from(rises == (branch == 1));
-        }
-    }
+    let region = Region::wheelset(&wide);
+    let (n0, v0_ok0, exact_n0, exact_ok0) = super::statement::creep_ratio_effect(ctx, &region, false)?;
+    let (n1, v0_ok1, exact_n1, exact_ok1) = super::statement::creep_ratio_effect(ctx, &region, true)?;
     r.checks.push(format!(
         "{}: ε₁/j > ε̄̄₂, μ × 1.05 lowers v₀ at {} and v_c at {}; ε̄̄₂ > ε₁/j, it raises v₀ at {} and v_c at {}",
-        describe_box(&wide),
-        fraction(v0_ok[0], n[0]),
-        fraction(exact_ok[0], exact_n[0]),
-        fraction(v0_ok[1], n[1]),
-        fraction(exact_ok[1], exact_n[1])
+        region.describe(),
+        fraction(v0_ok0, n0),
+        fraction(exact_ok0, exact_n0),
+        fraction(v0_ok1, n1),
+        fraction(exact_ok1, exact_n1)
     ));
-    if v0_ok == n && exact_ok != exact_n {
+    let v0_holds = v0_ok0 == n0 && v0_ok1 == n1;
+    if v0_holds && (exact_ok0 != exact_n0 || exact_ok1 != exact_n1) {
         r.diagnosis = Some(format!(
             "holds for v₀ (eq. 14) in the whole region; for the exact critical speed only at {} and {} of the two branches",
-            fraction(exact_ok[0], exact_n[0]),
-            fraction(exact_ok[1], exact_n[1])
+            fraction(exact_ok0, exact_n0),
+            fraction(exact_ok1, exact_n1)
         ));
     }
-    Ok(n[0] > 0 && n[1] > 0 && v0_ok == n)
+    Ok(n0 > 0 && n1 > 0 && v0_holds)
 }
 
 /// `e(t·x for x in vars) = t^degree · e` identically.
@@ -533,4 +609,88 @@ pub(super) fn kinematic_creepages_vanish(ctx: &Context, _: &Claim, r: &mut Claim
     // F is a quadratic form evaluated in expanded form, where cancellation leaves rounding of about
     // 1e-13 of its terms: the creepages (√F) must be below 1e-5 of those of a 10 % mismatch.
     Ok((mode / off).sqrt() < 1e-5 && ((ratio.norm_sqr() - b["alpha"]) / b["alpha"]).abs() < 1e-12)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn base() -> Bindings {
+        WHEELSET_GROUPS.iter().map(|g| (g.to_string(), 1.0)).chain([("other".to_string(), 7.0)]).collect()
+    }
+
+    fn region<'a>(wide: &'a [(&'a str, f64, f64)], count: usize, seed: u64) -> Region<'a> {
+        Region { groups: WHEELSET_GROUPS, wide, half_width: 0.5, count, seed }
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_samples_and_another_seed_others() {
+        let (a, b, c) = (
+            region(&[], 50, 7).points(&base()),
+            region(&[], 50, 7).points(&base()),
+            region(&[], 50, 8).points(&base()),
+        );
+        assert_eq!(a, b);
+        assert_ne!(a, c);
+        // Ungrouped bindings are left as they are.
+        assert!(a.iter().all(|p| p["other"] == 7.0));
+    }
+
+    #[test]
+    fn every_group_covers_its_interval_evenly() {
+        let points = region(&[], 20_000, 1965).points(&base());
+        for g in WHEELSET_GROUPS {
+            let x: Vec<f64> = points.iter().map(|p| p[*g]).collect();
+            assert!(x.iter().all(|v| (0.5..1.5).contains(v)), "{g} outside [0.5, 1.5)");
+            let (lo, hi) = x.iter().fold((f64::INFINITY, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
+            assert!(lo < 0.501 && hi > 1.499, "{g} spans only [{lo}, {hi}]");
+            // Ten bins of width 0.1: each holds 10 % ± 4.5 standard errors.
+            for k in 0..10 {
+                let inside = x.iter().filter(|v| ((**v - 0.5) * 10.0).floor() as usize == k).count() as f64 / 20_000.0;
+                assert!((inside - 0.1).abs() < 4.5 * (0.1f64 * 0.9 / 20_000.0).sqrt(), "{g}, bin {k}: {inside}");
+            }
+        }
+        // Groups are drawn independently: the correlation of two factors is near zero.
+        let (x, y): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p["mu"] - 1.0, p["mu_p"] - 1.0)).unzip();
+        let cov: f64 = x.iter().zip(&y).map(|(a, b)| a * b).sum::<f64>() / 20_000.0;
+        assert!(cov.abs() < 4.5 * (1.0 / 12.0) / 20_000f64.sqrt(), "covariance {cov}");
+    }
+
+    #[test]
+    fn fractions_match_the_analytic_ones() {
+        let n = 20_000;
+        let tol = |p: f64| 4.5 * (p * (1.0 - p) / n as f64).sqrt();
+        // X, Y uniform on [0.5, 1.5]: P(XY < 1) = 1/6 + ln(9/4) − 5/12 (integrating P(Y < 1/x) over x).
+        let exact = 1.0 / 6.0 + (9.0f64 / 4.0).ln() - 5.0 / 12.0;
+        let points = region(&[], n, 42).points(&base());
+        let hit = points.iter().filter(|p| p["mu"] * p["mu_p"] < 1.0).count() as f64 / n as f64;
+        assert!((hit - exact).abs() < tol(exact), "P(XY < 1): {hit} against {exact}");
+        // A log-uniform factor on [0.1, 30]: P(factor < 1) = ln 10 / ln 300.
+        let wide = [("eps1", 0.1, 30.0)];
+        let points = region(&wide, n, 43).points(&base());
+        let exact = 10f64.ln() / 300f64.ln();
+        let hit = points.iter().filter(|p| p["eps1"] < 1.0).count() as f64 / n as f64;
+        assert!((hit - exact).abs() < tol(exact), "P(log-uniform < 1): {hit} against {exact}");
+        assert!(points.iter().all(|p| (0.1..=30.0).contains(&p["eps1"])));
+    }
+
+    #[test]
+    fn the_bogie_box_keeps_mubar_consistent() {
+        let mut b: Bindings = BOGIE_GROUPS.iter().map(|g| (g.to_string(), 2.0)).collect();
+        b.insert("beta".into(), 1.7);
+        b.insert("mubar".into(), 2.0 + 2.0 * 1.7 * 1.7);
+        for p in Region::bogie(&[]).points(&b) {
+            assert!((p["mubar"] - (p["mu"] + p["mu_p"] * 1.7 * 1.7)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn fraction_bounds_are_the_exact_and_wilson_intervals() {
+        // All of 200: the one-sided 95 % bound p ≥ 0.05^(1/200) = 0.98513.
+        assert_eq!(fraction(200, 200), "200/200 (100%; at least 98.5% of the region at 95% confidence)");
+        assert_eq!(fraction(0, 200), "0/200 (0%; at most 1.49% of the region at 95% confidence)");
+        // 50 of 100: Wilson's interval 0.5 ± 1.96·√(0.25/100 + 1.96²/40000)/(1 + 1.96²/100) = [0.404, 0.596].
+        assert_eq!(fraction(50, 100), "50/100 (50.0%; 40.4–59.6% of the region at 95% confidence)");
+        assert_eq!(fraction(0, 0), "no samples (0/0)");
+    }
 }

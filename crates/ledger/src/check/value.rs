@@ -195,17 +195,20 @@ fn candidates(
     out
 }
 
-/// How likely a coincidence is: each candidate is treated as a value drawn log-uniformly over the
-/// spread of all candidates; it lands in the printed window (±half a unit in the last digit) with
-/// probability p = (2h/|P|)/ln(max/min), so among N candidates at least one lands there by chance
-/// with probability 1 − e^(−Np).
-fn chance_of_a_match(candidates: &[Candidate], printed: PrintedNumber) -> f64 {
-    let positive: Vec<f64> = candidates.iter().map(|c| c.value.abs()).filter(|x| *x > 0.0 && x.is_finite()).collect();
+/// How likely a coincidence is: each candidate is treated as a value drawn independently and
+/// log-uniformly over the spread of all candidates, [min, max]; it lands in the printed window
+/// [|P| − h, |P| + h] (half a unit in the last digit) with probability
+/// p = ln((|P| + h)/(|P| − h)) / ln(max/min), so that at least one of N lands there with
+/// probability 1 − (1 − p)^N.
+fn chance_of_a_match(values: &[f64], printed: PrintedNumber) -> f64 {
+    let positive: Vec<f64> = values.iter().map(|x| x.abs()).filter(|x| *x > 0.0 && x.is_finite()).collect();
     let (lo, hi) = positive.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), x| (lo.min(*x), hi.max(*x)));
-    let window = 2.0 * printed.half_unit / printed.value.abs();
+    let p = printed.value.abs();
+    let window =
+        if printed.half_unit < p { ((p + printed.half_unit) / (p - printed.half_unit)).ln() } else { f64::INFINITY };
     let spread = if hi > lo { (hi / lo).ln().max(window) } else { window };
     let per_candidate = (window / spread).min(1.0);
-    1.0 - (-(candidates.len() as f64) * per_candidate).exp()
+    1.0 - (1.0 - per_candidate).powi(values.len() as i32)
 }
 
 /// Searches the whole documented family of slips: every slip that reproduces the printed number
@@ -221,7 +224,7 @@ fn diagnose(
 ) -> String {
     let within = |x: f64| (x - printed.value).abs() <= printed.half_unit * (1.0 + 1e-9);
     let all = candidates(ctx, q, printed, raw_value, inter_value);
-    let chance = chance_of_a_match(&all, printed);
+    let chance = chance_of_a_match(&all.iter().map(|c| c.value).collect::<Vec<_>>(), printed);
     let matches: Vec<&Candidate> = all.iter().filter(|c| within(c.value)).collect();
     let tried = all.len();
     let likelihood = format!(
@@ -256,4 +259,49 @@ fn diagnose(
 
 fn pct(x: f64) -> String {
     format!("{}%", sig(100.0 * x, 2))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::claims::printed_number;
+
+    #[test]
+    fn chance_of_a_match_by_hand() {
+        // Two slips spread over [1, e] (ln(max/min) = 1), printed "2.0" (± 0.05): each lands in
+        // [1.95, 2.05] with p = ln(2.05/1.95) = 0.0500104; one of two with 1 − (1 − p)² = 0.0975197.
+        let p = chance_of_a_match(&[1.0, std::f64::consts::E], printed_number("2.0").unwrap());
+        assert!((p - 0.097_519_7).abs() < 1e-6, "{p}");
+        // One slip alone, or all at one value: the window is the whole spread, a certain match.
+        assert_eq!(chance_of_a_match(&[3.0], printed_number("3.0").unwrap()), 1.0);
+        // Zero and non-finite values do not widen the spread, but count as slips tried.
+        let q = chance_of_a_match(&[1.0, std::f64::consts::E, 0.0, f64::NAN], printed_number("2.0").unwrap());
+        let p1 = (2.05f64 / 1.95).ln();
+        assert!((q - (1.0 - (1.0 - p1).powi(4))).abs() < 1e-12, "{q}");
+    }
+
+    #[test]
+    fn chance_of_a_match_against_simulation() {
+        // k slips drawn log-uniformly over [0.1, 10]: the fraction of trials in which one lands
+        // within ± half a unit of "0.73" agrees with the estimate to 4.5 standard errors.
+        let printed = printed_number("0.73").unwrap();
+        let (lo, hi) = (0.1f64, 10.0f64);
+        let mut rng = super::super::region::SplitMix(2024);
+        for k in [2usize, 5, 40] {
+            // k values whose spread is [lo, hi]: the estimate depends only on k and the spread.
+            let values: Vec<f64> = [lo, hi].into_iter().chain(std::iter::repeat_n(1.0, k - 2)).collect();
+            let estimate = chance_of_a_match(&values, printed);
+            let trials = 40_000;
+            let hits = (0..trials)
+                .filter(|_| {
+                    (0..k)
+                        .map(|_| (lo.ln() + (hi.ln() - lo.ln()) * rng.unit()).exp())
+                        .fold(false, |any, x| any | ((x - printed.value).abs() <= printed.half_unit))
+                })
+                .count() as f64
+                / trials as f64;
+            let se = (estimate * (1.0 - estimate) / trials as f64).sqrt();
+            assert!((hits - estimate).abs() < 4.5 * se, "k = {k}: simulated {hits}, estimated {estimate}");
+        }
+    }
 }
