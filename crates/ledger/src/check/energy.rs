@@ -194,3 +194,38 @@ pub(super) fn eq33(ctx: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<
     }
     Ok(relative(as_printed, c.dissipation) < AGREEMENT)
 }
+
+/// After eq. (33): the dissipation per cycle depends on the separation of the modal frequencies and
+/// vanishes when they are equal, the mode of instability being then the kinematic mode with no
+/// creepage. The time-integrated 2∫F/a₁² with ε₁ = jε̄̄₂(1 + g) for g = 0.1, 0.01, 0 (eq. 33 gives
+/// ∝ g², so the step 0.1 → 0.01 must give 1/100 within 5 %), and the mode at g = 0 against the
+/// kinematic mode (|a₂/a₁|² = α, θ = −90°).
+pub(super) fn equal_frequencies_no_dissipation(ctx: &Context, _: &Claim, r: &mut ClaimResult) -> Result<bool, String> {
+    let b = &ctx.wheelset.raw;
+    let example = critical_cycle(ctx, b)?;
+    let per_a1 = |c: &Cycle| c.dissipation / (c.a1 * c.a1);
+    let mut cycles = Vec::new();
+    for g in [0.1, 0.01, 0.0] {
+        let mut p = b.clone();
+        p.insert("eps1".into(), b["j"] * b["eps2bb"] * (1.0 + g));
+        cycles.push(critical_cycle(ctx, &p)?);
+    }
+    let d: Vec<f64> = cycles.iter().map(per_a1).collect();
+    let kinematic = &cycles[2];
+    let ratio_sq = (kinematic.a2 / kinematic.a1).powi(2);
+    r.checks.push(format!(
+        "time integration: 2∫F/a₁² per cycle = {} at the example, {}, {}, {} for ε₁/(jε̄̄₂) = 1.1, 1.01, 1 (step ratio {}); at 1: |a₂/a₁|² = {} (α = {}), sin θ = {}",
+        sig(per_a1(&example), 6),
+        sig(d[0], 6),
+        sig(d[1], 6),
+        if d[2].abs() < 1e-12 * per_a1(&example) { "0 (below 1e-12 of the example's)".to_owned() } else { sig(d[2], 3) },
+        sig(d[1] / d[0], 4),
+        sig(ratio_sq, 8),
+        sig(b["alpha"], 8),
+        sig(kinematic.sin_theta, 10)
+    ));
+    let step = ((d[1] / d[0]) / 0.01 - 1.0).abs() < 0.05;
+    let vanishes = d[2].abs() < 1e-9 * per_a1(&example);
+    let kinematic_mode = relative(ratio_sq, b["alpha"]) < AGREEMENT && (kinematic.sin_theta + 1.0).abs() < AGREEMENT;
+    Ok(step && vanishes && kinematic_mode)
+}

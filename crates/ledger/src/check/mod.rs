@@ -13,12 +13,14 @@
 //!
 //! A new kind of claim is a new module implementing [`Checker`], listed in [`CHECKERS`].
 
+mod conclusions;
 mod creep;
 pub mod diagnosis;
 mod energy;
 mod figure;
 mod formula;
 mod matrix;
+mod motion;
 mod region;
 mod statement;
 mod value;

@@ -126,6 +126,8 @@ fn group_name(g: &str) -> String {
         "jbar" => "j̄",
         "eps1s" => "ε₁*",
         "eps2s" => "ε₂*",
+        "k1" => "k₁",
+        "k2" => "k₂",
         other => other,
     }
     .to_owned()

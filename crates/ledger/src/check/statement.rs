@@ -2,7 +2,7 @@
 //! the derived model (at the example, over a region, or symbolically). The predicates are
 //! listed in [`PREDICATES`]; a new statement is a new function there.
 
-use super::{Checker, Context, energy, region};
+use super::{Checker, Context, conclusions, energy, motion, region};
 use crate::claims::{Claim, ClaimKind};
 use crate::quantities::compute;
 use crate::verdict::{ClaimResult, Verdict, sig};
@@ -41,6 +41,20 @@ const PREDICATES: &[(&str, Predicate)] = &[
     ("wheelset.damping_inverse_creep", region::damping_inverse_creep),
     ("wheelset.proportional_damping_raises_conicity", region::proportional_damping_raises_conicity),
     ("wheelset.suspension_damping_little_effect", region::suspension_damping_little_effect),
+    ("wheelset.unstable_above_critical", motion::unstable_above_critical),
+    ("wheelset.zero_conicity_uncoupled", motion::zero_conicity_uncoupled),
+    ("wheelset.kinematic_limit_at_low_speed", motion::kinematic_limit_at_low_speed),
+    ("wheelset.max_damping_factor_at_low_speed", motion::max_damping_factor_at_low_speed),
+    ("bogie.max_damping_factor_at_low_speed", motion::max_damping_factor_at_low_speed),
+    ("wheelset.large_creep_approaches_kinematic_mode", motion::large_creep_approaches_kinematic_mode),
+    ("wheelset.conicity_destabilising", contact_angle_destabilising),
+    ("both.suspension_stiffness_raises_speed", conclusions::suspension_stiffness_raises_speed),
+    ("both.lower_inertia_raises_speed", conclusions::lower_inertia_raises_speed),
+    ("wheelset.wear_either_way", conclusions::wear_either_way),
+    ("both.kinematic_damping_smaller_for_wheelset", conclusions::kinematic_damping_smaller_for_wheelset),
+    ("wheelset.eq38_reduces_to_eq14", conclusions::eq38_reduces_to_eq14),
+    ("wheelset.damping_small_effect_on_kinematic_frequency", conclusions::damping_small_effect_on_kinematic_frequency),
+    ("energy.equal_frequencies_no_dissipation", energy::equal_frequencies_no_dissipation),
     ("energy.cycle_balance", energy::cycle_balance),
     ("energy.dissipation_closed_form", energy::closed_form),
     ("energy.eq30", energy::closed_form),
