@@ -28,7 +28,8 @@ use std::path::Path;
 use crate::units::{Dimension, UnitSystem, convert};
 use crate::vehicle::{
     MAX_FILE_BYTES, Problem, ProblemKind, VehicleFileError, VehicleKey, VehicleSpec, base_folder, check_value,
-    describe_value, edit_distance, quoted_list, read_name, read_number, read_vehicle_file, syntax_problem,
+    describe_value, edit_distance, is_extension_table, quoted_list, read_name, read_number, read_vehicle_file,
+    syntax_problem,
 };
 use crate::wheel_rail::WheelRailSources;
 
@@ -319,7 +320,7 @@ impl Vehicle {
         let tables: &[&str] =
             kind.map_or(&["wheel_rail", "wheelset", "primary", "frame", "secondary", "body"], |k| k.tables());
         for (key, value) in &table {
-            if TOP_KEYS.contains(&key.as_str()) {
+            if TOP_KEYS.contains(&key.as_str()) || is_extension_table(key, value) {
                 continue;
             }
             let known_table = FIELDS.iter().any(|f| f.table == key);

@@ -346,6 +346,16 @@ const MODEL_KEY: &str = "model";
 const UNITS_KEY: &str = "units";
 
 /// Every key a vehicle file may contain, for suggestions and messages.
+/// Tables a vehicle file may hold for readers other than this module's, which it leaves to them:
+/// `[nonlinear]`, the hunting crate's creep-saturation and flange data. Only a table is left;
+/// `nonlinear = 3` is still an unknown key here.
+pub const EXTENSION_TABLES: &[&str] = &["nonlinear"];
+
+/// True for a table named in [`EXTENSION_TABLES`].
+pub(crate) fn is_extension_table(key: &str, value: &toml::Value) -> bool {
+    value.is_table() && EXTENSION_TABLES.contains(&key)
+}
+
 fn accepted_key_names() -> impl Iterator<Item = &'static str> {
     [MODEL_KEY, UNITS_KEY]
         .into_iter()
@@ -456,7 +466,11 @@ impl VehicleSpec {
         // Unknown keys: the first few named (with a suggestion where one is close), the rest
         // counted, and the accepted keys listed once, so that the message stays readable
         // (and quick to make) whatever the file holds.
-        let unknown: Vec<&String> = table.keys().filter(|key| !accepted_key_names().any(|name| name == *key)).collect();
+        let unknown: Vec<&String> = table
+            .iter()
+            .filter(|(key, value)| !accepted_key_names().any(|name| name == *key) && !is_extension_table(key, value))
+            .map(|(key, _)| key)
+            .collect();
         let mut unsuggested = false;
         for key in unknown.iter().take(MAX_UNKNOWN_KEYS_NAMED) {
             let suggestion = suggest_key(key).map(str::to_string);
@@ -944,7 +958,7 @@ fn suggest_key(unknown: &str) -> Option<&'static str> {
 }
 
 /// Levenshtein distance between `a` and `b`, counted in characters.
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
+pub fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
     let mut previous: Vec<usize> = (0..=b.len()).collect();
     for (i, a_char) in a.chars().enumerate() {

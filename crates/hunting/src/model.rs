@@ -1,0 +1,456 @@
+//! The nonlinear vehicle: `M q̈ + C q̇ + K q = Σ_wheels Bᵀ F(γ) + Σ_wheelsets flange forces`, as a
+//! [`numeric::VectorField`] in the state `x = (q, q̇)` with the speed `V` as its parameter.
+//!
+//! * `M`, `C`, `K`: the mass, suspension damping and suspension-plus-gravitational stiffness of
+//!   raildyn's derived equations of motion evaluated with `f = f′ = 0` (so they hold everything
+//!   but the creep forces, and do not depend on `V`).
+//! * Creepages of every wheel from the kinematics of raildyn's assembly (the same assumptions as
+//!   its linear derivation, evaluated here numerically, wheel by wheel): a wheel on side `s = ±1`
+//!   (contact at lateral `c = s l`) of a wheelset at offset `a` on a body with lateral `y` and yaw
+//!   `ψ` has `γ = −c ψ̇/V − s λ (y + aψ)/r₀` and `γ′ = (ẏ + aψ̇)/V − ψ`; its linear creep force
+//!   `F_lin = (−f γ, −f′ γ′)` is scaled by the [`CreepLaw`] with `N = W/2`, and does virtual work
+//!   through `Bᵀ F = (F_y, −c F_x + a F_y)` on `(y, ψ)`.
+//! * Flange contact per wheelset (axle displacement `y_w = y + aψ`): `−k_f (y_w − δ)` for
+//!   `y_w > δ`, `−k_f (y_w + δ)` for `y_w < −δ`, zero between; the switching surfaces are
+//!   `y_w = ±δ`, across which the force is continuous and only its slope jumps.
+//!
+//! Assumes everything raildyn's derivation assumes (small displacements, linear wheel–rail
+//! geometry with constant `λ`, no spin creep, no roll, constant speed along the track) except
+//! the linearity of the creep law and the absence of the flange.
+
+use std::collections::BTreeMap;
+
+use numeric::{DMatrix, SpeedDependentSystem, VectorField};
+use raildyn::derivation::Derivation;
+use raildyn::system::{SymbolicSystem, VehicleSystem};
+use raildyn::{ModelError, Vehicle};
+
+use crate::creep::CreepLaw;
+
+/// The nonlinear parts of a vehicle: creep law, friction and flange.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Nonlinearity {
+    /// The creep law.
+    pub creep_law: CreepLaw,
+    /// `μ`; ignored by the linear law (which the file reader then refuses to be given).
+    pub friction_coefficient: f64,
+    /// Flange contact `(clearance δ, stiffness k_f)`, if any.
+    pub flange: Option<Flange>,
+}
+
+/// Flange contact of every wheelset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flange {
+    /// `δ`, the lateral play before the flange touches (file length unit).
+    pub clearance: f64,
+    /// `k_f`, the lateral stiffness of the flange contact (force per length).
+    pub stiffness: f64,
+}
+
+/// One wheel on the rails.
+#[derive(Clone, Debug)]
+struct Wheel {
+    lateral: usize,
+    yaw: usize,
+    /// Longitudinal offset `a` of its wheelset on the body.
+    offset: f64,
+    /// `+1` for wheel A (contact at `+l`), `−1` for wheel B.
+    side: f64,
+}
+
+/// One wheelset (for the flange).
+#[derive(Clone, Debug)]
+pub struct Axle {
+    /// Index of the lateral coordinate of the body carrying it.
+    pub lateral: usize,
+    /// Index of that body's yaw coordinate.
+    pub yaw: usize,
+    /// Longitudinal offset `a` on the body.
+    pub offset: f64,
+    /// Its name: the body's description, with the wheelset's number on a rigid bogie.
+    pub name: String,
+}
+
+/// A vehicle with nonlinear creep and flange contact, in the file's units.
+#[derive(Clone, Debug)]
+pub struct NonlinearVehicle {
+    coordinates: Vec<(String, String)>,
+    mass: DMatrix<f64>,
+    mass_inverse: DMatrix<f64>,
+    damping: DMatrix<f64>,
+    stiffness: DMatrix<f64>,
+    wheels: Vec<Wheel>,
+    axles: Vec<Axle>,
+    creep: [f64; 2],
+    conicity: f64,
+    rolling_radius: f64,
+    contact_half_distance: f64,
+    normal_load: f64,
+    nonlinearity: Nonlinearity,
+    linear: VehicleSystem,
+}
+
+fn bound(bindings: &BTreeMap<String, f64>, name: &str) -> Result<f64, ModelError> {
+    bindings.get(name).copied().ok_or_else(|| ModelError::Form(format!("the vehicle has no value for {name}")))
+}
+
+impl NonlinearVehicle {
+    /// Builds the nonlinear model of `vehicle` (deriving its kind's equations once).
+    pub fn new(vehicle: &Vehicle, nonlinearity: Nonlinearity) -> Result<NonlinearVehicle, ModelError> {
+        let symbolic = SymbolicSystem::derive(vehicle.kind())?;
+        NonlinearVehicle::from_symbolic(&symbolic, vehicle, nonlinearity)
+    }
+
+    /// Builds the nonlinear model from an already derived symbolic system of the vehicle's kind.
+    pub fn from_symbolic(
+        symbolic: &SymbolicSystem,
+        vehicle: &Vehicle,
+        nonlinearity: Nonlinearity,
+    ) -> Result<NonlinearVehicle, ModelError> {
+        let bindings: BTreeMap<String, f64> = vehicle.symbols().into_iter().collect();
+        let linear = symbolic.evaluate_symbols(&bindings)?;
+        let mut without_creep = bindings.clone();
+        without_creep.insert("f".into(), 0.0);
+        without_creep.insert("f_p".into(), 0.0);
+        let suspension = symbolic.evaluate_symbols(&without_creep)?;
+        let n = suspension.coordinate_count();
+        // With f = f′ = 0 nothing depends on the speed; any speed gives C and K.
+        let (damping, stiffness) = (suspension.damping(1.0), suspension.stiffness(1.0));
+        if damping != suspension.damping(2.0) || stiffness != suspension.stiffness(2.0) {
+            return Err(ModelError::Form("the suspension depends on the speed".into()));
+        }
+        let mass = suspension.mass().clone();
+        let mass_inverse = mass
+            .clone()
+            .cholesky()
+            .ok_or_else(|| ModelError::Form("the mass matrix is not positive definite".into()))?
+            .inverse();
+        let contact = raildyn::model::contact_geometry(&mut Derivation::default())?;
+        let conicity = raildyn::evaluate::evaluate(&contact.conicity, &bindings)?;
+        let mut wheels = Vec::new();
+        let mut axles = Vec::new();
+        for body in &symbolic.model.assembly.bodies {
+            let several = body.wheelsets_on_rails.len() > 1;
+            for (k, offset) in body.wheelsets_on_rails.iter().enumerate() {
+                let offset = raildyn::evaluate::evaluate(offset, &bindings)?;
+                for side in [1.0, -1.0] {
+                    wheels.push(Wheel { lateral: body.lateral, yaw: body.yaw, offset, side });
+                }
+                let name =
+                    if several { format!("{}, wheelset {}", body.description, k + 1) } else { body.description.clone() };
+                axles.push(Axle { lateral: body.lateral, yaw: body.yaw, offset, name });
+            }
+        }
+        let vehicle = NonlinearVehicle {
+            coordinates: (0..n).map(|i| linear.coordinate(i)).collect(),
+            mass,
+            mass_inverse,
+            damping,
+            stiffness,
+            wheels,
+            axles,
+            creep: [bound(&bindings, "f")?, bound(&bindings, "f_p")?],
+            conicity,
+            rolling_radius: bound(&bindings, "r0")?,
+            contact_half_distance: bound(&bindings, "l")?,
+            normal_load: bound(&bindings, "W")? / 2.0,
+            nonlinearity,
+            linear,
+        };
+        let finite = vehicle.mass_inverse.iter().chain(&vehicle.damping).chain(&vehicle.stiffness).all(|x| x.is_finite())
+            && [vehicle.conicity, vehicle.normal_load].iter().all(|x| x.is_finite());
+        if !finite {
+            return Err(ModelError::Form("the nonlinear model has a non-finite coefficient".into()));
+        }
+        Ok(vehicle)
+    }
+
+    /// The number of second-order coordinates `n` (the state has `2n`).
+    pub fn coordinate_count(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// Name of coordinate `i` and the body it belongs to.
+    pub fn coordinate(&self, i: usize) -> (String, String) {
+        self.coordinates[i].clone()
+    }
+
+    /// The wheelsets, in the order of the flange's switching surfaces (two per wheelset).
+    pub fn axles(&self) -> &[Axle] {
+        &self.axles
+    }
+
+    /// The nonlinear parts.
+    pub fn nonlinearity(&self) -> &Nonlinearity {
+        &self.nonlinearity
+    }
+
+    /// The same vehicle with other nonlinear parts.
+    pub fn with_nonlinearity(&self, nonlinearity: Nonlinearity) -> NonlinearVehicle {
+        NonlinearVehicle { nonlinearity, ..self.clone() }
+    }
+
+    /// raildyn's linear system of the vehicle (creep included), derived symbolically.
+    pub fn linear_system(&self) -> &VehicleSystem {
+        &self.linear
+    }
+
+    /// `N = W/2`, the normal load of one wheel.
+    pub fn normal_load(&self) -> f64 {
+        self.normal_load
+    }
+
+    /// The suspension damping matrix `C` (creep excluded).
+    pub fn suspension_damping(&self) -> &DMatrix<f64> {
+        &self.damping
+    }
+
+    /// The mass matrix `M`.
+    pub fn mass(&self) -> &DMatrix<f64> {
+        &self.mass
+    }
+
+    /// The lateral displacement `y + aψ` of `axle` in state `x`.
+    pub fn axle_displacement(&self, axle: &Axle, x: &[f64]) -> f64 {
+        x[axle.lateral] + axle.offset * x[axle.yaw]
+    }
+
+    /// Creepages `(γ, γ′)` of `wheel` and their derivatives by `x` (as sparse `(index, value)`
+    /// lists) and by `V`.
+    fn creepages(&self, wheel: &Wheel, x: &[f64], speed: f64) -> CreepageMap {
+        let n = self.coordinate_count();
+        let (y, psi) = (wheel.lateral, wheel.yaw);
+        let (a, s) = (wheel.offset, wheel.side);
+        let c = s * self.contact_half_distance;
+        let spin = s * self.conicity / self.rolling_radius;
+        let longitudinal = [(y, -spin), (psi, -spin * a), (n + psi, -c / speed)];
+        let lateral = [(psi, -1.0), (n + y, 1.0 / speed), (n + psi, a / speed)];
+        let value = |terms: &[(usize, f64); 3]| terms.iter().map(|(i, k)| k * x[*i]).sum::<f64>();
+        CreepageMap {
+            gamma: [value(&longitudinal), value(&lateral)],
+            by_state: [longitudinal, lateral],
+            // Only the velocity terms carry 1/V.
+            by_speed: [c * x[n + psi] / (speed * speed), -(x[n + y] + a * x[n + psi]) / (speed * speed)],
+        }
+    }
+
+    /// The creep force `F = (F_x, F_y)` of `wheel`, its Jacobian by `F_lin` and the linear force.
+    fn creep_force(&self, gamma: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
+        let linear = [-self.creep[0] * gamma[0], -self.creep[1] * gamma[1]];
+        let limit = self.nonlinearity.friction_coefficient * self.normal_load;
+        self.nonlinearity.creep_law.force(linear, limit)
+    }
+
+    /// Adds `Bᵀ F` of `wheel` to the generalised force `q`.
+    fn add_virtual_work(&self, wheel: &Wheel, force: [f64; 2], q: &mut [f64]) {
+        let c = wheel.side * self.contact_half_distance;
+        q[wheel.lateral] += force[1];
+        q[wheel.yaw] += -c * force[0] + wheel.offset * force[1];
+    }
+
+    /// The generalised creep forces `Σ Bᵀ F` at state `x` and speed `V`.
+    pub fn creep_generalised_force(&self, x: &[f64], speed: f64) -> Vec<f64> {
+        let mut q = vec![0.0; self.coordinate_count()];
+        for wheel in &self.wheels {
+            let map = self.creepages(wheel, x, speed);
+            let (force, _) = self.creep_force(map.gamma);
+            self.add_virtual_work(wheel, force, &mut q);
+        }
+        q
+    }
+
+    /// The leading nonlinear term of the generalised creep forces (the law's lowest-order
+    /// correction at every wheel), homogeneous of degree [`CreepLaw::leading_degree`] in `x`.
+    pub fn leading_creep_correction(&self, x: &[f64], speed: f64) -> Vec<f64> {
+        let mut q = vec![0.0; self.coordinate_count()];
+        let limit = self.nonlinearity.friction_coefficient * self.normal_load;
+        for wheel in &self.wheels {
+            let map = self.creepages(wheel, x, speed);
+            let linear = [-self.creep[0] * map.gamma[0], -self.creep[1] * map.gamma[1]];
+            let correction = self.nonlinearity.creep_law.leading_correction(linear, limit);
+            self.add_virtual_work(wheel, correction, &mut q);
+        }
+        q
+    }
+
+    /// The linear creep force of every wheel, `F_lin = L x` at speed `V`, as the 2 × 2n matrix `L`
+    /// and the virtual-work map `B` (2 × n) of each wheel.
+    pub fn wheel_maps(&self, speed: f64) -> Vec<(DMatrix<f64>, DMatrix<f64>)> {
+        let n = self.coordinate_count();
+        let zero = vec![0.0; 2 * n];
+        self.wheels
+            .iter()
+            .map(|wheel| {
+                let map = self.creepages(wheel, &zero, speed);
+                let mut l = DMatrix::zeros(2, 2 * n);
+                for (row, terms) in map.by_state.iter().enumerate() {
+                    for (i, k) in terms {
+                        l[(row, *i)] += -self.creep[row] * k;
+                    }
+                }
+                let mut b = DMatrix::zeros(2, n);
+                let c = wheel.side * self.contact_half_distance;
+                b[(0, wheel.yaw)] += -c;
+                b[(1, wheel.lateral)] += 1.0;
+                b[(1, wheel.yaw)] += wheel.offset;
+                (l, b)
+            })
+            .collect()
+    }
+
+    /// `M⁻¹`.
+    pub fn mass_inverse(&self) -> &DMatrix<f64> {
+        &self.mass_inverse
+    }
+
+    /// The flange force on `axle` at state `x` and its slope `∂F/∂y_w`.
+    fn flange_force(&self, axle: &Axle, x: &[f64]) -> (f64, f64) {
+        let Some(flange) = self.nonlinearity.flange else { return (0.0, 0.0) };
+        let y = self.axle_displacement(axle, x);
+        if y > flange.clearance {
+            (-flange.stiffness * (y - flange.clearance), -flange.stiffness)
+        } else if y < -flange.clearance {
+            (-flange.stiffness * (y + flange.clearance), -flange.stiffness)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+
+    /// Power of the creep forces `Σ Bᵀ F · q̇` and dissipation of the dampers `q̇ᵀ C q̇` at `x`.
+    pub fn powers(&self, x: &[f64], speed: f64) -> (f64, f64) {
+        let n = self.coordinate_count();
+        let qd = &x[n..];
+        let creep = self.creep_generalised_force(x, speed);
+        let creep_power = creep.iter().zip(qd).map(|(f, v)| f * v).sum();
+        let mut dissipation = 0.0;
+        for i in 0..n {
+            for k in 0..n {
+                dissipation += qd[i] * self.damping[(i, k)] * qd[k];
+            }
+        }
+        (creep_power, dissipation)
+    }
+}
+
+struct CreepageMap {
+    gamma: [f64; 2],
+    by_state: [[(usize, f64); 3]; 2],
+    by_speed: [f64; 2],
+}
+
+impl VectorField for NonlinearVehicle {
+    fn dimension(&self) -> usize {
+        2 * self.coordinate_count()
+    }
+
+    fn evaluate(&self, x: &[f64], speed: f64, out: &mut [f64]) {
+        let n = self.coordinate_count();
+        let mut q = self.creep_generalised_force(x, speed);
+        for axle in &self.axles {
+            let (force, _) = self.flange_force(axle, x);
+            q[axle.lateral] += force;
+            q[axle.yaw] += axle.offset * force;
+        }
+        for i in 0..n {
+            for k in 0..n {
+                q[i] -= self.damping[(i, k)] * x[n + k] + self.stiffness[(i, k)] * x[k];
+            }
+        }
+        out[..n].copy_from_slice(&x[n..]);
+        for i in 0..n {
+            out[n + i] = (0..n).map(|k| self.mass_inverse[(i, k)] * q[k]).sum();
+        }
+    }
+
+    fn jacobian(&self, x: &[f64], speed: f64, out: &mut DMatrix<f64>) {
+        let n = self.coordinate_count();
+        // dq[(i, j)] = ∂Qᵢ/∂x_j, Q the net generalised force.
+        let mut dq = DMatrix::zeros(n, 2 * n);
+        for i in 0..n {
+            for k in 0..n {
+                dq[(i, k)] = -self.stiffness[(i, k)];
+                dq[(i, n + k)] = -self.damping[(i, k)];
+            }
+        }
+        for wheel in &self.wheels {
+            let map = self.creepages(wheel, x, speed);
+            let (_, by_linear) = self.creep_force(map.gamma);
+            // ∂F/∂x_j = Σ_r (∂F/∂F_lin,r)(−f_r ∂γ_r/∂x_j).
+            let mut by_state = [[0.0; 2]; 6];
+            let mut columns = [0usize; 6];
+            for (r, terms) in map.by_state.iter().enumerate() {
+                for (t, (j, k)) in terms.iter().enumerate() {
+                    let slot = 3 * r + t;
+                    columns[slot] = *j;
+                    for (row, by_linear_row) in by_linear.iter().enumerate() {
+                        by_state[slot][row] = by_linear_row[r] * (-self.creep[r] * k);
+                    }
+                }
+            }
+            let c = wheel.side * self.contact_half_distance;
+            for (slot, j) in columns.iter().enumerate() {
+                let [fx, fy] = by_state[slot];
+                dq[(wheel.lateral, *j)] += fy;
+                dq[(wheel.yaw, *j)] += -c * fx + wheel.offset * fy;
+            }
+        }
+        for axle in &self.axles {
+            let (_, slope) = self.flange_force(axle, x);
+            if slope != 0.0 {
+                for (i, wi) in [(axle.lateral, 1.0), (axle.yaw, axle.offset)] {
+                    dq[(i, axle.lateral)] += wi * slope;
+                    dq[(i, axle.yaw)] += wi * slope * axle.offset;
+                }
+            }
+        }
+        out.fill(0.0);
+        for i in 0..n {
+            out[(i, n + i)] = 1.0;
+        }
+        let acceleration = &self.mass_inverse * dq;
+        out.view_mut((n, 0), (n, 2 * n)).copy_from(&acceleration);
+    }
+
+    fn parameter_derivative(&self, x: &[f64], speed: f64, out: &mut [f64]) {
+        let n = self.coordinate_count();
+        let mut q = vec![0.0; n];
+        for wheel in &self.wheels {
+            let map = self.creepages(wheel, x, speed);
+            let (_, by_linear) = self.creep_force(map.gamma);
+            let by_linear_speed = [-self.creep[0] * map.by_speed[0], -self.creep[1] * map.by_speed[1]];
+            let force = [
+                by_linear[0][0] * by_linear_speed[0] + by_linear[0][1] * by_linear_speed[1],
+                by_linear[1][0] * by_linear_speed[0] + by_linear[1][1] * by_linear_speed[1],
+            ];
+            self.add_virtual_work(wheel, force, &mut q);
+        }
+        out[..n].fill(0.0);
+        for i in 0..n {
+            out[n + i] = (0..n).map(|k| self.mass_inverse[(i, k)] * q[k]).sum();
+        }
+    }
+
+    fn switching_count(&self) -> usize {
+        if self.nonlinearity.flange.is_some() { 2 * self.axles.len() } else { 0 }
+    }
+
+    fn switching(&self, x: &[f64], out: &mut [f64]) {
+        let Some(flange) = self.nonlinearity.flange else { return };
+        for (k, axle) in self.axles.iter().enumerate() {
+            let y = self.axle_displacement(axle, x);
+            out[2 * k] = y - flange.clearance;
+            out[2 * k + 1] = y + flange.clearance;
+        }
+    }
+}
+
+/// The linear critical speed of the vehicle's linear system on `[lower, upper]` (file units), by
+/// raildyn's eigenvalue scan: the speed, the frequency (rad/s) of the critical mode.
+pub fn linear_critical_speed(
+    vehicle: &NonlinearVehicle,
+    lower: f64,
+    upper: f64,
+) -> Result<Option<(f64, f64)>, ModelError> {
+    let crossing = raildyn::system::critical_speed_from_eigenvalues(vehicle.linear_system(), lower, upper)?;
+    Ok(crossing.map(|c| (c.parameter, c.frequency)))
+}
