@@ -13,11 +13,14 @@
 //!   Kalker's creep coefficients for one wheel–rail contact file.
 //! * `cargo xtask contact-geometry WHEEL.csv RAIL.csv --gauge MM --inclination 1:N --back-to-back MM
 //!   --rolling-radius MM [...]` — a wheelset on its track from two profiles (see `contact_geometry.rs`).
+//! * `cargo xtask hunting FILE [--out DIR] [--json FILE] [--allow-disagreement]` — nonlinear
+//!   hunting of a vehicle file with a `[nonlinear]` table (see `hunting.rs`).
 
 mod analyze;
 mod conicity;
 mod contact;
 mod contact_geometry;
+mod hunting;
 mod output;
 
 use clap::{Parser, Subcommand};
@@ -52,6 +55,8 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
+    /// Nonlinear hunting of a vehicle file with a [nonlinear] table: Hopf type, cycles, nonlinear critical speed.
+    Hunting(hunting::HuntingArgs),
     /// Equivalent conicity (EN 15302) of a rolling-radius-difference table `y_mm,dr_mm`.
     Conicity {
         /// The Δr table (CSV, millimetres).
@@ -228,6 +233,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Verify { check, json } => verify(check, json),
         Command::Analyze(args) => return analyze::run(args),
+        Command::Hunting(args) => return hunting::run(args),
         Command::Contact { file, json } => contact::run(&file, json.as_deref()),
         Command::Conicity { file, json, out } => conicity::run(&file, json, out),
         Command::ContactGeometry(args) => contact_geometry::run(args),

@@ -8,12 +8,20 @@
 //! * [`model`]: [`NonlinearVehicle`], every kind raildyn derives as a [`numeric::VectorField`]
 //!   `x' = f(x, V)` with exact Jacobian, `∂f/∂V` and the flange's switching surfaces.
 
+pub mod branch;
 pub mod creep;
+pub mod cycles;
+pub mod figures;
 pub mod file;
 pub mod hopf;
 pub mod model;
+pub mod ramp;
+pub mod study;
 
 pub use creep::CreepLaw;
+pub use cycles::{Cycle, EnergyBalance, energy_balance, shoot_cycle};
 pub use file::{HuntingFileError, HuntingVehicle, NonlinearSpec};
 pub use hopf::{HopfPoint, HopfType, hopf_point};
+pub use study::{HuntingStudy, study};
+pub use ramp::{RampDown, RampSettings, ramp_down};
 pub use model::{Flange, NonlinearVehicle, Nonlinearity, linear_critical_speed};

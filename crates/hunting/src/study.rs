@@ -1,0 +1,249 @@
+//! The whole hunting study of one vehicle file, as `cargo xtask hunting` reports it.
+//!
+//! 1. The linear critical speed `V_c` and frequency from raildyn's linear system (eigenvalue
+//!    scan on `[10⁻⁴, 1] × 100 V₀`, as `analyze` does for the assembled vehicles).
+//! 2. The Hopf type at `V_c` from the creep law's leading term ([`crate::hopf`]), without flange.
+//! 3. The large-amplitude cycle at the top of the speed range: settle by simulation from a
+//!    displaced wheelset ([`crate::ramp`]), then shoot from the settled state.
+//! 4. Branches ([`crate::branch`]): from that cycle down in speed, and from the Hopf point on the
+//!    side its cycles lie. The nonlinear critical speed is the lowest speed of a stable cycle on
+//!    the large-amplitude branch: where it ends at a fold (bracketed by the last converged stable
+//!    cycle and the first speed without one) or, where it shrinks into a supercritical Hopf point,
+//!    `V_c`.
+//! 5. Ramp-downs at the file's rate (default [`DEFAULT_RAMP_FRACTION`] × `V_c` per second) and half
+//!    of it, from the top of the range, the independent second method. The speed where the
+//!    motion decays lags the nonlinear critical speed `V_nl`; once the cycle is gone the motion
+//!    decays at the linear rate `σ(V_c − V)`, so from amplitude `A` at `V_nl` it falls below the
+//!    threshold `θ` at `V_d` with `(V_c − V_d)² = (V_c − V_nl)² + 2 ln(A/θ)·rate/σ` (the *expected
+//!    decay speed*). Agreement: `V_d` lies within 1.5 times the lag `V_nl − V_d,expected` of its
+//!    expected value, and below `V_nl` plus the fold's bracket.
+
+use crate::branch::{Branch, BranchPoint, trace_branch};
+use crate::cycles::{EnergyBalance, axle_history, energy_balance, shoot_cycle, shooting_options};
+use crate::file::HuntingVehicle;
+use crate::hopf::{HopfPoint, HopfType, hopf_point};
+use crate::model::{NonlinearVehicle, linear_critical_speed};
+use crate::ramp::{RampDown, RampSettings, ramp_down};
+use crate::creep::CreepLaw;
+use numeric::Dopri5Options;
+
+/// Default ramp rate as a fraction of `V_c` per second.
+pub const DEFAULT_RAMP_FRACTION: f64 = 0.01;
+
+/// Speed steps of a branch over the speed range.
+pub const BRANCH_STEPS: f64 = 40.0;
+
+/// The nonlinear critical speed and how it was found.
+#[derive(Clone, Debug)]
+pub struct NonlinearCritical {
+    /// The speed (the last stable cycle at a fold, or `V_c`).
+    pub speed: f64,
+    /// The bracket it lies in.
+    pub bracket: (f64, f64),
+    /// How it was found, in words.
+    pub how: String,
+}
+
+/// One ramp-down with what it is compared against.
+#[derive(Clone, Debug)]
+pub struct RampComparison {
+    /// The ramp.
+    pub ramp: RampDown,
+    /// The expected decay speed from `V_nl` (see the module documentation), if computable.
+    pub expected_decay_speed: Option<f64>,
+    /// Whether the ramp agrees with the continuation by the criterion above.
+    pub agrees: Option<bool>,
+}
+
+/// The study.
+#[derive(Clone, Debug)]
+pub struct HuntingStudy {
+    /// The model.
+    pub vehicle: NonlinearVehicle,
+    /// `V_c`.
+    pub linear_critical_speed: f64,
+    /// `ω` at `V_c`, rad/s.
+    pub linear_frequency: f64,
+    /// The Hopf analysis, or why there is none.
+    pub hopf: Result<HopfPoint, String>,
+    /// The speed range of the diagram.
+    pub speed_range: (f64, f64),
+    /// The branches.
+    pub branches: Vec<Branch>,
+    /// The nonlinear critical speed, or why none was found.
+    pub nonlinear_critical: Result<NonlinearCritical, String>,
+    /// Ramp-downs at the rate and half of it.
+    pub ramps: Vec<RampComparison>,
+    /// Cycles at the file's report speeds (or why none).
+    pub report_cycles: Vec<(f64, Result<BranchPoint, String>)>,
+    /// Energy balance of the large-amplitude cycle at the top speed.
+    pub energy: EnergyBalance,
+    /// `(y + aψ, its rate)` over the large-amplitude cycle at the top speed.
+    pub phase_portrait: Vec<(f64, f64)>,
+    /// The top cycle.
+    pub top_cycle: BranchPoint,
+}
+
+fn integrator() -> Dopri5Options {
+    Dopri5Options { rtol: 1e-8, atol: 1e-11, max_steps: 20_000_000, ..Dopri5Options::default() }
+}
+
+/// Runs the study.
+pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
+    let spec = &file.nonlinear;
+    let nonlinearity = spec.nonlinearity.clone();
+    if nonlinearity.creep_law == CreepLaw::Linear && nonlinearity.flange.is_none() {
+        return Err("with creep_law = \"linear\" and no flange the model is linear: it has no hunting cycles (use \
+                    `cargo xtask analyze`, or give a saturating creep law or a flange)"
+            .into());
+    }
+    let vehicle = NonlinearVehicle::new(&file.vehicle, nonlinearity.clone()).map_err(|e| e.to_string())?;
+    let upper = 100.0 * file.vehicle.reference_speed();
+    let (vc, omega) = linear_critical_speed(&vehicle, upper * 1e-4, upper)
+        .map_err(|e| e.to_string())?
+        .ok_or_else(|| format!("the vehicle is stable up to {} (100 V₀): it does not hunt", sigfig::sig(upper, 4)))?;
+    let hopf = if nonlinearity.creep_law == CreepLaw::Linear {
+        Err("the linear creep law has no nonlinear term at the equilibrium: the Hopf bifurcation is degenerate \
+             (cycles of every amplitude below the flange clearance at V_c)"
+            .to_owned())
+    } else {
+        let smooth = vehicle.with_nonlinearity(crate::model::Nonlinearity { flange: None, ..nonlinearity.clone() });
+        hopf_point(&smooth, vc, omega, 0).map_err(|e| e.to_string())
+    };
+    let speed_range = spec.speed_range.unwrap_or((0.5 * vc, 1.3 * vc));
+    if speed_range.1 <= vc {
+        return Err(format!(
+            "nonlinear.speed_range: the highest speed {} must lie above the linear critical speed {} (the study \
+             starts hunting there)",
+            sigfig::sig(speed_range.1, 6),
+            sigfig::sig(vc, 6)
+        ));
+    }
+    let options = shooting_options();
+    let rate = spec.ramp_rate.unwrap_or(DEFAULT_RAMP_FRACTION * vc);
+    let clearance = nonlinearity.flange.map(|f| f.clearance);
+    let ramp_settings = |rate: f64| RampSettings {
+        start_speed: speed_range.1,
+        end_speed: speed_range.0,
+        rate,
+        initial_amplitude: clearance.map_or(0.01 * file.vehicle.reference_speed() / vc, |c| 0.8 * c).max(1e-4),
+        settle_time: 40.0 * 2.0 * std::f64::consts::PI / omega,
+        reference_axle: 0,
+        integrator: integrator(),
+        history_stride: 4,
+    };
+    // 3. The large-amplitude cycle at the top speed.
+    let first = ramp_down(&vehicle, &ramp_settings(rate))?;
+    let period_guess = first.settled_period.unwrap_or(2.0 * std::f64::consts::PI / omega);
+    let top = shoot_cycle(&vehicle, &first.settled_state, period_guess, speed_range.1, 0, &options)?;
+    let energy = energy_balance(&vehicle, top.orbit.initial_state.as_slice(), top.period, top.speed, &options.flow.integrator)?;
+    let phase_portrait = axle_history(&vehicle, top.orbit.initial_state.as_slice(), top.period, top.speed, 0, &options.flow.integrator)?
+        .into_iter()
+        .map(|(_, y, v)| (y, v))
+        .collect();
+    let top_cycle = BranchPoint::of(&top);
+    // 4. Branches.
+    let step = (speed_range.1 - speed_range.0) / BRANCH_STEPS;
+    let min_amplitude = 1e-3 * top.amplitude;
+    let large = trace_branch(&vehicle, top, -step, -step, speed_range.0, min_amplitude, 0, &options, "the large-amplitude cycle at the top speed");
+    let mut branches = vec![large];
+    if let Ok(h) = &hopf {
+        let side = if h.kind == HopfType::Supercritical { 1.0 } else { -1.0 };
+        // Start where the predicted amplitude is 2 % of the top cycle's (small, but well above
+        // the Hopf point's singular shooting).
+        let target = 0.02 * top_cycle.amplitude;
+        let excess = h.coefficient.abs() * target.powi(h.degree as i32 - 1) / h.growth_rate_slope;
+        let speed = vc + side * excess.min(0.5 * step);
+        if let Some(r) = h.predicted_amplitude(speed)
+            && let Ok(c) = shoot_cycle(&vehicle, &h.cycle_state(r, 0.0), 2.0 * std::f64::consts::PI / omega, speed, 0, &options)
+        {
+            let limit = if side > 0.0 { speed_range.1 } else { speed_range.0 };
+            branches.push(trace_branch(&vehicle, c, side * excess.min(0.5 * step), side * step, limit, 0.2 * target, 0, &options, "the Hopf point"));
+        }
+    }
+    // The nonlinear critical speed from the large-amplitude branch.
+    let large = &branches[0];
+    let lowest_stable = large.points.iter().filter(|p| p.stable).map(|p| p.speed).fold(f64::INFINITY, f64::min);
+    let nonlinear_critical = if !lowest_stable.is_finite() {
+        Err("the large-amplitude cycle is not stable at the top speed".to_owned())
+    } else if large.end.starts_with("the amplitude fell") {
+        Ok(NonlinearCritical {
+            speed: vc,
+            bracket: (vc, lowest_stable),
+            how: "the Hopf point: the stable branch shrinks into the supercritical bifurcation at V_c, no fold below".into(),
+        })
+    } else if let Some(failed) = large.failed_at {
+        if hopf.as_ref().is_ok_and(|h| h.kind == HopfType::Supercritical) && (failed - vc).abs() <= 2.0 * step {
+            Ok(NonlinearCritical {
+                speed: vc,
+                bracket: (failed.min(vc), lowest_stable),
+                how: "the Hopf point: the stable branch ends at the supercritical bifurcation at V_c".into(),
+            })
+        } else {
+            Ok(NonlinearCritical {
+                speed: lowest_stable,
+                bracket: (failed, lowest_stable),
+                how: "the fold of cycles: the lowest converged stable cycle of the large-amplitude branch (the \
+                      bracket reaches the first speed without one)"
+                    .into(),
+            })
+        }
+    } else {
+        Err(format!("a stable cycle exists down to the bottom of the speed range, {}", sigfig::sig(speed_range.0, 6)))
+    };
+    // 5. Ramp-downs.
+    let sigma = hopf.as_ref().map(|h| h.growth_rate_slope).ok();
+    let fold_amplitude = branches[0].points.last().map(|p| p.amplitude);
+    let compare = |ramp: RampDown| {
+        let expected = match (&nonlinear_critical, sigma, fold_amplitude) {
+            (Ok(nc), Some(sigma), Some(amplitude)) if amplitude > ramp.threshold => {
+                let below = vc - nc.speed;
+                Some(vc - (below * below + 2.0 * (amplitude / ramp.threshold).ln() * ramp.settings.rate / sigma).sqrt())
+            }
+            _ => None,
+        };
+        let agrees = match (&nonlinear_critical, expected, ramp.decay_speed) {
+            (Ok(nc), Some(e), Some(d)) => {
+                let lag = (nc.speed - e).max(0.0);
+                Some((d - e).abs() <= 1.5 * lag.max(nc.bracket.1 - nc.bracket.0) && d <= nc.bracket.1)
+            }
+            _ => None,
+        };
+        RampComparison { ramp, expected_decay_speed: expected, agrees }
+    };
+    let second = ramp_down(&vehicle, &ramp_settings(rate / 2.0))?;
+    let ramps = vec![compare(first), compare(second)];
+    // Cycles at the report speeds, shot from the nearest point of any branch.
+    let report_cycles = spec
+        .report_speeds
+        .iter()
+        .map(|&speed| {
+            let nearest = branches
+                .iter()
+                .flat_map(|b| &b.points)
+                .min_by(|a, b| (a.speed - speed).abs().total_cmp(&(b.speed - speed).abs()));
+            let result = match nearest {
+                None => Err("no branch".to_owned()),
+                Some(p) if (p.speed - speed).abs() > 2.0 * step => {
+                    Err(format!("no cycle traced within {} of this speed", sigfig::sig(2.0 * step, 3)))
+                }
+                Some(p) => shoot_cycle(&vehicle, &p.initial_state, p.period, speed, 0, &options).map(|c| BranchPoint::of(&c)),
+            };
+            (speed, result)
+        })
+        .collect();
+    Ok(HuntingStudy {
+        vehicle,
+        linear_critical_speed: vc,
+        linear_frequency: omega,
+        hopf,
+        speed_range,
+        branches,
+        nonlinear_critical,
+        ramps,
+        report_cycles,
+        energy,
+        phase_portrait,
+        top_cycle,
+    })
+}

@@ -1,0 +1,320 @@
+//! `cargo xtask hunting FILE.toml [--json OUT] [--out DIR] [--allow-disagreement]`: nonlinear
+//! hunting of one vehicle file with a `[nonlinear]` table — the linear critical speed, the Hopf
+//! type and its coefficient, the cycles' branches against speed, the nonlinear critical speed, two
+//! ramp-downs as the independent check; a report folder (Markdown, SVG figures) and optional JSON.
+//!
+//! Exit status as `analyze`: 0 when the study is complete and the ramp-downs agree with the
+//! branches (or `--allow-disagreement`); 1 for bad input, a study that cannot be made, or a failure
+//! to write; 2 for a command line the argument parser rejects; 3 when a ramp-down disagrees with the
+//! nonlinear critical speed from the branches (report and JSON are written and say so).
+
+use crate::output;
+use charts::render_svg;
+use hunting::branch::BranchPoint;
+use hunting::study::{HuntingStudy, RampComparison};
+use hunting::{HuntingVehicle, study};
+use sigfig::sig;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Exit status when a ramp-down disagrees with the branches.
+pub const EXIT_DISAGREEMENT: u8 = 3;
+
+/// The arguments of `cargo xtask hunting`.
+#[derive(clap::Args)]
+pub struct HuntingArgs {
+    /// The vehicle file, with a `[nonlinear]` table.
+    file: PathBuf,
+    /// Report folder (default target/hunting/<file stem>/).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Write the results as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Exit 0 even when a ramp-down disagrees with the branches.
+    #[arg(long)]
+    allow_disagreement: bool,
+}
+
+/// Runs the command and returns its exit status (errors already printed).
+pub fn run(args: HuntingArgs) -> ExitCode {
+    let allow = args.allow_disagreement;
+    match hunt(args) {
+        Ok(None) => ExitCode::SUCCESS,
+        Ok(Some(disagreement)) if allow => {
+            eprintln!("warning: {disagreement}");
+            ExitCode::SUCCESS
+        }
+        Ok(Some(disagreement)) => {
+            eprintln!("error: {disagreement}");
+            eprintln!("(exit status {EXIT_DISAGREEMENT}; pass --allow-disagreement to accept the branches' value)");
+            ExitCode::from(EXIT_DISAGREEMENT)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// A finite number or JSON null (nothing non-finite ever reaches the output).
+fn number(x: f64) -> serde_json::Value {
+    if x.is_finite() { serde_json::Value::from(x) } else { serde_json::Value::Null }
+}
+
+fn point_json(p: &BranchPoint) -> serde_json::Value {
+    serde_json::json!({
+        "speed": number(p.speed),
+        "amplitude": number(p.amplitude),
+        "period": number(p.period),
+        "stable": p.stable,
+        "largest_multiplier": number(p.max_multiplier),
+        "periodicity_residual": number(p.residual),
+        "trivial_multiplier_defect": number(p.trivial_defect),
+    })
+}
+
+fn ramp_json(r: &RampComparison) -> serde_json::Value {
+    serde_json::json!({
+        "rate": number(r.ramp.settings.rate),
+        "start_speed": number(r.ramp.settings.start_speed),
+        "settled_amplitude": number(r.ramp.settled_amplitude),
+        "threshold": number(r.ramp.threshold),
+        "decay_speed": r.ramp.decay_speed.map_or(serde_json::Value::Null, number),
+        "expected_decay_speed": r.expected_decay_speed.map_or(serde_json::Value::Null, number),
+        "agrees": r.agrees,
+    })
+}
+
+fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Value {
+    let hopf = s.hopf.as_ref();
+    serde_json::json!({
+        "file": file.display().to_string(),
+        "units": { "length": units.0, "speed": units.1, "time": "s" },
+        "creep_law": s.vehicle.nonlinearity().creep_law.name(),
+        "linear_critical_speed": number(s.linear_critical_speed),
+        "linear_frequency_hz": number(s.linear_frequency / (2.0 * std::f64::consts::PI)),
+        "hopf": hopf.map_or(serde_json::Value::Null, |h| h.kind.name().into()),
+        "hopf_coefficient": hopf.map_or(serde_json::Value::Null, |h| number(h.coefficient)),
+        "hopf_coefficient_kind": hopf.map_or_else(|e| serde_json::Value::from(e.as_str()), |h| h.coefficient_kind().into()),
+        "hopf_degree": hopf.map_or(serde_json::Value::Null, |h| h.degree.into()),
+        "growth_rate_slope": hopf.map_or(serde_json::Value::Null, |h| number(h.growth_rate_slope)),
+        "first_lyapunov_coefficient": hopf.ok().and_then(|h| h.lyapunov).map_or(serde_json::Value::Null, |(l1, _)| number(l1)),
+        "nonlinear_critical_speed": s.nonlinear_critical.as_ref().map_or(serde_json::Value::Null, |n| number(n.speed)),
+        "nonlinear_critical_speed_bracket": s.nonlinear_critical.as_ref().map_or(serde_json::Value::Null, |n| serde_json::json!([number(n.bracket.0), number(n.bracket.1)])),
+        "nonlinear_critical_speed_how": s.nonlinear_critical.as_ref().map_or_else(|e| e.clone(), |n| n.how.clone()),
+        "branches": s.branches.iter().map(|b| serde_json::json!({
+            "origin": b.origin,
+            "end": b.end,
+            "points": b.points.iter().map(point_json).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "ramp_downs": s.ramps.iter().map(ramp_json).collect::<Vec<_>>(),
+        "report_cycles": s.report_cycles.iter().map(|(v, r)| match r {
+            Ok(p) => point_json(p),
+            Err(e) => serde_json::json!({ "speed": number(*v), "error": e }),
+        }).collect::<Vec<_>>(),
+        "energy_balance": {
+            "speed": number(s.top_cycle.speed),
+            "creep_work_per_cycle": number(s.energy.creep_work),
+            "damper_dissipation_per_cycle": number(s.energy.dissipation),
+            "relative_imbalance": number(s.energy.relative_imbalance()),
+        },
+    })
+}
+
+fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> String {
+    let mut r = String::new();
+    let nl = s.vehicle.nonlinearity();
+    let _ = writeln!(r, "# Nonlinear hunting of `{}`\n", file.display());
+    let _ = writeln!(
+        r,
+        "Creep law `{}`{}{}. Amplitudes are the largest lateral displacement y + aψ of the leading wheelset over a \
+         cycle ({length}); speeds in {speed}.\n",
+        nl.creep_law,
+        if nl.creep_law.leading_degree().is_some() { format!(", μ = {}", sig(nl.friction_coefficient, 4)) } else { String::new() },
+        nl.flange.map_or(", no flange contact".to_owned(), |f| format!(
+            ", flange clearance δ = {} {length}, stiffness k_f = {}",
+            sig(f.clearance, 4),
+            sig(f.stiffness, 4)
+        ))
+    );
+    r.push_str("## Results\n\n| quantity | value |\n|---|---|\n");
+    let _ = writeln!(r, "| linear critical speed V_c | {} {speed} |", sig(s.linear_critical_speed, 6));
+    let _ = writeln!(r, "| frequency at V_c | {} Hz |", sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 5));
+    match &s.hopf {
+        Ok(h) => {
+            let _ = writeln!(r, "| Hopf bifurcation | {} |", h.kind.name());
+            let _ = writeln!(r, "| coefficient a | {} ({}) |", sig(h.coefficient, 5), h.coefficient_kind());
+            let _ = writeln!(r, "| σ = Re dλ/dV | {} per {length} |", sig(h.growth_rate_slope, 5));
+            if let Some((l1, a)) = h.lyapunov {
+                let _ = writeln!(r, "| first Lyapunov coefficient l₁ | {} (ω l₁/4 = {}) |", sig(l1, 5), sig(a, 5));
+            }
+        }
+        Err(e) => {
+            let _ = writeln!(r, "| Hopf bifurcation | none: {e} |");
+        }
+    }
+    match &s.nonlinear_critical {
+        Ok(n) => {
+            let _ = writeln!(
+                r,
+                "| nonlinear critical speed | {} {speed} (between {} and {}): {} |",
+                sig(n.speed, 5),
+                sig(n.bracket.0, 5),
+                sig(n.bracket.1, 5),
+                n.how
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(r, "| nonlinear critical speed | not found: {e} |");
+        }
+    }
+    let _ = writeln!(
+        r,
+        "| energy balance on the cycle at {} {speed} | creep work {} per cycle, damper dissipation {}, imbalance {} of ∮|creep power| |",
+        sig(s.top_cycle.speed, 4),
+        sig(s.energy.creep_work, 5),
+        sig(s.energy.dissipation, 5),
+        sig(s.energy.relative_imbalance(), 2)
+    );
+    r.push_str("\n## Ramp-downs (the independent method)\n\n| rate | settled amplitude | decay threshold | decayed at | expected | agrees |\n|---|---|---|---|---|---|\n");
+    for c in &s.ramps {
+        let _ = writeln!(
+            r,
+            "| {} {speed}/s | {} | {} | {} | {} | {} |",
+            sig(c.ramp.settings.rate, 3),
+            sig(c.ramp.settled_amplitude, 4),
+            sig(c.ramp.threshold, 3),
+            c.ramp.decay_speed.map_or("not above the range's bottom".into(), |v| sig(v, 5)),
+            c.expected_decay_speed.map_or("—".into(), |v| sig(v, 5)),
+            c.agrees.map_or("—", |a| if a { "yes" } else { "NO" })
+        );
+    }
+    r.push_str(
+        "\nThe motion decays below the nonlinear critical speed with a lag: once the cycle is gone it dies out at \
+         the linear rate σ(V_c − V), so from amplitude A at V_nl it falls below the threshold θ at V_d with \
+         (V_c − V_d)² = (V_c − V_nl)² + 2 ln(A/θ)·rate/σ (\"expected\"). A ramp agrees when its decay speed lies \
+         within 1.5 times the lag of the expected one and not above the fold's bracket. Halving the rate shrinks \
+         the lag.\n",
+    );
+    if !s.report_cycles.is_empty() {
+        r.push_str("\n## Cycles at the chosen speeds\n\n| speed | amplitude | frequency (Hz) | stable |\n|---|---|---|---|\n");
+        for (v, c) in &s.report_cycles {
+            match c {
+                Ok(p) => {
+                    let _ = writeln!(r, "| {} | {} | {} | {} |", sig(*v, 5), sig(p.amplitude, 4), sig(1.0 / p.period, 5), p.stable);
+                }
+                Err(e) => {
+                    let _ = writeln!(r, "| {} | — | — | {e} |", sig(*v, 5));
+                }
+            }
+        }
+    }
+    r.push_str("\n## Figures\n\n![bifurcation diagram](bifurcation.svg)\n\n![ramp-down](ramp-down.svg)\n\n![phase portrait](phase-portrait.svg)\n");
+    r.push_str("\n## Branches\n\n");
+    for b in &s.branches {
+        let _ = writeln!(r, "From {} ({} cycles; ended: {}):\n", b.origin, b.points.len(), b.end);
+        r.push_str("| speed | amplitude | period | stable | largest multiplier | residual | trivial multiplier − 1 |\n|---|---|---|---|---|---|---|\n");
+        for p in &b.points {
+            let _ = writeln!(
+                r,
+                "| {} | {} | {} | {} | {} | {} | {} |",
+                sig(p.speed, 6),
+                sig(p.amplitude, 5),
+                sig(p.period, 6),
+                p.stable,
+                sig(p.max_multiplier, 6),
+                sig(p.residual, 2),
+                sig(p.trivial_defect, 2)
+            );
+        }
+        r.push('\n');
+    }
+    r.push_str(
+        "## Method\n\nThe model (crate `hunting`): raildyn's derived equations of motion with the creep forces taken \
+         out (f = f′ = 0) and put back wheel by wheel from each wheel's creepages, saturated by the creep law at \
+         μN, N = W/2; flange contact per wheelset as a piecewise-linear spring beyond the clearance. Cycles by \
+         shooting with the variational equations (numeric), stability by Floquet multipliers; branches by shooting \
+         at successive speeds (a natural-parameter sweep that ends at a fold, bracketing it). The Hopf type by \
+         averaging the creep law's leading term over the critical mode (and for the cubic law also by Kuznetsov's \
+         first Lyapunov coefficient). Checks in the crate's tests: the linear law reproduces raildyn's state matrix \
+         to 1e-12; amplitudes near V_c follow the Hopf prediction; energy balance and multipliers on every cycle.\n",
+    );
+    r
+}
+
+/// `Ok(Some(message))` when a ramp-down disagrees.
+fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
+    let HuntingArgs { file, out, json, allow_disagreement: _ } = args;
+    let vehicle = HuntingVehicle::from_file(&file).map_err(|e| e.to_string())?;
+    let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("vehicle").to_owned();
+    let named_by = out.as_ref().map(|_| "--out");
+    let dir = match out {
+        Some(dir) => dir,
+        None => output::workspace_root()?.join("target/hunting").join(&stem),
+    };
+    output::refuse_overwriting_inputs(&dir, "--out", &[&file])?;
+    if let Some(path) = &json {
+        output::refuse_overwriting_inputs(path, "--json", &[&file])?;
+    }
+    let units = if vehicle.vehicle.units().name() == "si" { ("m", "m/s") } else { ("ft", "ft/s") };
+    let s = study(&vehicle).map_err(|e| format!("{}: {e}", file.display()))?;
+    let render = |c: &charts::Chart| render_svg(c).map_err(|e| e.to_string());
+    let mut files = vec![
+        (PathBuf::from("report.md"), report(&file, &s, units)),
+        (PathBuf::from("bifurcation.svg"), render(&hunting::figures::bifurcation_diagram(&s, units.0, units.1))?),
+        (PathBuf::from("phase-portrait.svg"), render(&hunting::figures::phase_portrait(&s, units.0, units.1))?),
+    ];
+    if let Some(chart) = hunting::figures::ramp_history(&s, units.0, units.1) {
+        files.push((PathBuf::from("ramp-down.svg"), render(&chart)?));
+    }
+    output::write_folder(&dir, &files, "cargo xtask hunting", named_by)?;
+    if let Some(path) = &json {
+        let text = serde_json::to_string_pretty(&to_json(&file, &s, units)).map_err(|e| e.to_string())?;
+        output::write_file(path, &(text + "\n"))?;
+    }
+    let (_, speed) = units;
+    println!("{} ({}, creep law {})", file.display(), vehicle.vehicle.kind(), s.vehicle.nonlinearity().creep_law);
+    println!("  linear critical speed     {} {speed} ({} Hz)", sig(s.linear_critical_speed, 6), sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 4));
+    match &s.hopf {
+        Ok(h) => println!("  Hopf bifurcation          {}, a = {} ({})", h.kind.name(), sig(h.coefficient, 4), h.coefficient_kind()),
+        Err(e) => println!("  Hopf bifurcation          none: {e}"),
+    }
+    match &s.nonlinear_critical {
+        Ok(n) => println!("  nonlinear critical speed  {} {speed} (between {} and {}; {})", sig(n.speed, 5), sig(n.bracket.0, 5), sig(n.bracket.1, 5), n.how),
+        Err(e) => println!("  nonlinear critical speed  not found: {e}"),
+    }
+    for c in &s.ramps {
+        println!(
+            "  ramp-down at {} {speed}/s   decayed at {} (expected {})",
+            sig(c.ramp.settings.rate, 3),
+            c.ramp.decay_speed.map_or("—".into(), |v| format!("{} {speed}", sig(v, 5))),
+            c.expected_decay_speed.map_or("—".into(), |v| format!("{} {speed}", sig(v, 5)))
+        );
+    }
+    for (v, c) in &s.report_cycles {
+        match c {
+            Ok(p) => println!("  cycle at {} {speed}       amplitude {} {}, {} Hz, {}", sig(*v, 4), sig(p.amplitude, 4), units.0, sig(1.0 / p.period, 4), if p.stable { "stable" } else { "unstable" }),
+            Err(e) => println!("  cycle at {} {speed}       {e}", sig(*v, 4)),
+        }
+    }
+    if let Some(path) = &json {
+        println!("  json: {}", path.display());
+    }
+    println!("  report: {}", dir.join("report.md").display());
+    let disagreeing: Vec<String> = s
+        .ramps
+        .iter()
+        .filter(|c| c.agrees == Some(false))
+        .map(|c| format!("the ramp-down at {} {speed}/s decayed at {}", sig(c.ramp.settings.rate, 3), c.ramp.decay_speed.map_or("—".into(), |v| sig(v, 5))))
+        .collect();
+    Ok((!disagreeing.is_empty()).then(|| {
+        format!(
+            "{} while the branches give a nonlinear critical speed of {} {speed}: the two methods disagree beyond what \
+             the rate allows (see the report)",
+            disagreeing.join("; "),
+            s.nonlinear_critical.as_ref().map_or("—".into(), |n| sig(n.speed, 5))
+        )
+    }))
+}
