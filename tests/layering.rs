@@ -6,7 +6,7 @@
 use std::path::Path;
 
 const WORKSPACE_CRATES: &[&str] =
-    &["algebra", "numeric", "raildyn", "ledger", "analysis", "charts", "sigfig", "contact", "profile"];
+    &["algebra", "numeric", "raildyn", "ledger", "analysis", "charts", "sigfig", "contact", "profile", "hunting"];
 
 /// The workspace crates a crate's `[dependencies]` name.
 fn workspace_dependencies(krate: &str) -> Vec<String> {
@@ -29,6 +29,7 @@ fn crates_depend_only_downwards() {
         ("raildyn", &["algebra", "numeric", "contact", "profile"]),
         ("ledger", &["algebra", "numeric", "raildyn", "contact", "charts", "sigfig"]),
         ("analysis", &["algebra", "numeric", "raildyn", "charts", "sigfig"]),
+        ("hunting", &["algebra", "numeric", "raildyn", "charts", "sigfig"]),
     ];
     for (krate, ok) in allowed {
         for dep in workspace_dependencies(krate) {

@@ -88,6 +88,21 @@ pub struct NonlinearVehicle {
     normal_load: f64,
     nonlinearity: Nonlinearity,
     linear: VehicleSystem,
+    /// The non-zero entries `(i, k, value)` of `M⁻¹`, `C` and `K` (the matrices are sparse: `M`
+    /// is diagonal for these models), for evaluating the field quickly.
+    sparse: [Vec<(usize, usize, f64)>; 3],
+}
+
+fn nonzero(m: &DMatrix<f64>) -> Vec<(usize, usize, f64)> {
+    let mut out = Vec::new();
+    for i in 0..m.nrows() {
+        for k in 0..m.ncols() {
+            if m[(i, k)] != 0.0 {
+                out.push((i, k, m[(i, k)]));
+            }
+        }
+    }
+    out
 }
 
 fn bound(bindings: &BTreeMap<String, f64>, name: &str) -> Result<f64, ModelError> {
@@ -156,7 +171,10 @@ impl NonlinearVehicle {
             normal_load: bound(&bindings, "W")? / 2.0,
             nonlinearity,
             linear,
+            sparse: [Vec::new(), Vec::new(), Vec::new()],
         };
+        let mut vehicle = vehicle;
+        vehicle.sparse = [nonzero(&vehicle.mass_inverse), nonzero(&vehicle.damping), nonzero(&vehicle.stiffness)];
         let finite = vehicle.mass_inverse.iter().chain(&vehicle.damping).chain(&vehicle.stiffness).all(|x| x.is_finite())
             && [vehicle.conicity, vehicle.normal_load].iter().all(|x| x.is_finite());
         if !finite {
@@ -351,14 +369,17 @@ impl VectorField for NonlinearVehicle {
             q[axle.lateral] += force;
             q[axle.yaw] += axle.offset * force;
         }
-        for i in 0..n {
-            for k in 0..n {
-                q[i] -= self.damping[(i, k)] * x[n + k] + self.stiffness[(i, k)] * x[k];
-            }
+        let [mass_inverse, damping, stiffness] = &self.sparse;
+        for &(i, k, c) in damping {
+            q[i] -= c * x[n + k];
+        }
+        for &(i, k, c) in stiffness {
+            q[i] -= c * x[k];
         }
         out[..n].copy_from_slice(&x[n..]);
-        for i in 0..n {
-            out[n + i] = (0..n).map(|k| self.mass_inverse[(i, k)] * q[k]).sum();
+        out[n..].fill(0.0);
+        for &(i, k, c) in mass_inverse {
+            out[n + i] += c * q[k];
         }
     }
 
@@ -407,8 +428,11 @@ impl VectorField for NonlinearVehicle {
         for i in 0..n {
             out[(i, n + i)] = 1.0;
         }
-        let acceleration = &self.mass_inverse * dq;
-        out.view_mut((n, 0), (n, 2 * n)).copy_from(&acceleration);
+        for &(i, k, c) in &self.sparse[0] {
+            for j in 0..2 * n {
+                out[(n + i, j)] += c * dq[(k, j)];
+            }
+        }
     }
 
     fn parameter_derivative(&self, x: &[f64], speed: f64, out: &mut [f64]) {
@@ -424,9 +448,9 @@ impl VectorField for NonlinearVehicle {
             ];
             self.add_virtual_work(wheel, force, &mut q);
         }
-        out[..n].fill(0.0);
-        for i in 0..n {
-            out[n + i] = (0..n).map(|k| self.mass_inverse[(i, k)] * q[k]).sum();
+        out.fill(0.0);
+        for &(i, k, c) in &self.sparse[0] {
+            out[n + i] += c * q[k];
         }
     }
 

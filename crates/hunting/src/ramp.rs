@@ -50,6 +50,8 @@ pub struct RampSettings {
     pub integrator: Dopri5Options,
     /// Keep one time-history point in this many samples (for the figure).
     pub history_stride: usize,
+    /// Stop once the motion has decayed (otherwise integrate down to `end_speed`).
+    pub stop_when_decayed: bool,
 }
 
 /// What [`ramp_down`] found.
@@ -155,10 +157,11 @@ pub fn ramp_down(vehicle: &NonlinearVehicle, settings: &RampSettings) -> Result<
             }
             previous = [b, y];
         }
-        if quiet >= QUIET_PEAKS { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+        if settings.stop_when_decayed && quiet >= QUIET_PEAKS { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
     })
     .map_err(|e| format!("ramping down from V = {}: {e}", sigfig::sig(settings.start_speed, 6)))?;
-    let decay_speed = if ramp.stopped_early { last_loud.or(Some(settings.start_speed)) } else { None };
+    let decayed = ramp.stopped_early || quiet >= QUIET_PEAKS;
+    let decay_speed = if decayed { last_loud.or(Some(settings.start_speed)) } else { None };
     Ok(RampDown {
         settings: settings.clone(),
         settled_amplitude,

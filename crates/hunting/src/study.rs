@@ -131,6 +131,7 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
         reference_axle: 0,
         integrator: integrator(),
         history_stride: 4,
+        stop_when_decayed: true,
     };
     // 3. The large-amplitude cycle at the top speed.
     let first = ramp_down(&vehicle, &ramp_settings(rate))?;

@@ -1,0 +1,72 @@
+//! Benchmarks (targets from issue #14): a wheelset bifurcation diagram of 200 speeds (< 1 s) and a
+//! 100 s ramp-down of a bogie vehicle (< 1 s).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hunting::branch::trace_branch;
+use hunting::cycles::{shoot_cycle, shooting_options};
+use hunting::{HuntingVehicle, NonlinearVehicle, RampSettings, linear_critical_speed, ramp_down};
+use std::hint::black_box;
+use std::path::Path;
+
+fn load(file: &str) -> NonlinearVehicle {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles").join(file);
+    let v = HuntingVehicle::from_file(&path).unwrap();
+    NonlinearVehicle::new(&v.vehicle, v.nonlinear.nonlinearity).unwrap()
+}
+
+fn bifurcation_diagram(c: &mut Criterion) {
+    let model = load("hunting-wheelset.toml");
+    let (vc, omega) = linear_critical_speed(&model, 1.0, 1000.0).unwrap().unwrap();
+    let (low, high) = (0.5 * vc, 1.3 * vc);
+    let settle = RampSettings {
+        start_speed: high,
+        end_speed: low,
+        rate: 1.0,
+        initial_amplitude: 0.006,
+        settle_time: 40.0 * 2.0 * std::f64::consts::PI / omega,
+        reference_axle: 0,
+        integrator: numeric::Dopri5Options { rtol: 1e-8, atol: 1e-11, ..Default::default() },
+        history_stride: 1000,
+        stop_when_decayed: true,
+    };
+    let settled = ramp_down(&model, &settle).unwrap();
+    let options = shooting_options();
+    let top = shoot_cycle(&model, &settled.settled_state, settled.settled_period.unwrap(), high, 0, &options).unwrap();
+    let step = (high - vc) / 200.0;
+    c.bench_function("wheelset bifurcation diagram, 200 speeds", |b| {
+        b.iter(|| {
+            let branch = trace_branch(&model, top.clone(), -step, -step, vc, 0.0, 0, &options, "top");
+            assert!(branch.points.len() >= 200, "{} points: {}", branch.points.len(), branch.end);
+            black_box(branch.points.len())
+        })
+    });
+}
+
+fn ramp(c: &mut Criterion) {
+    let model = load("hunting-coach.toml");
+    let settings = RampSettings {
+        start_speed: 100.0,
+        end_speed: 50.0,
+        rate: 0.5,
+        initial_amplitude: 0.006,
+        settle_time: 1.0,
+        reference_axle: 0,
+        integrator: numeric::Dopri5Options { rtol: 1e-6, atol: 1e-9, max_steps: 10_000_000, ..Default::default() },
+        history_stride: 100,
+        stop_when_decayed: false,
+    };
+    c.bench_function("bogie vehicle ramp-down, 100 s", |b| {
+        b.iter(|| {
+            // Not stopped when the motion decays: always the full 100 s.
+            let r = ramp_down(&model, &settings).unwrap();
+            black_box(r.steps)
+        })
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = bifurcation_diagram, ramp
+}
+criterion_main!(benches);

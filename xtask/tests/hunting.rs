@@ -1,0 +1,108 @@
+//! `cargo xtask hunting`: the example wheelset end to end (JSON keys and their consistency with
+//! the linear analysis, report folder, figures), refusals for bad input with exit status 1.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
+}
+
+fn xtask(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_xtask")).args(args).current_dir(root()).output().expect("xtask runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("railstab-hunting-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+#[test]
+fn example_wheelset_gives_json_report_and_figures() {
+    let dir = scratch("example");
+    let json = dir.join("h.json");
+    let out = dir.join("report");
+    let (code, stdout, stderr) = xtask(&[
+        "hunting",
+        "vehicles/hunting-wheelset.toml",
+        "--json",
+        &json.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(code, 0, "{stdout}\n{stderr}");
+    assert!(stdout.contains("linear critical speed") && stdout.contains("nonlinear critical speed"), "{stdout}");
+    let text = std::fs::read_to_string(&json).expect("json");
+    assert!(!text.contains("NaN") && !text.contains("inf"), "no non-finite number in the JSON");
+    let j: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    // The linear critical speed is raildyn's eigenvalue scan of the same file.
+    let vehicle = raildyn::Vehicle::from_file(root().join("vehicles/hunting-wheelset.toml")).unwrap();
+    let system = raildyn::VehicleSystem::from_vehicle(&vehicle).unwrap();
+    let scan = raildyn::system::critical_speed_from_eigenvalues(&system, 0.3, 3000.0).unwrap().unwrap();
+    let vc = j["linear_critical_speed"].as_f64().unwrap();
+    assert!((vc / scan.parameter - 1.0).abs() < 1e-9, "{vc} vs {}", scan.parameter);
+    assert_eq!(j["hopf"], "supercritical");
+    assert!(j["hopf_coefficient"].as_f64().unwrap() < 0.0);
+    assert!(j["hopf_coefficient_kind"].as_str().unwrap().contains("first Lyapunov coefficient does not exist"));
+    assert_eq!(j["hopf_degree"], 2);
+    // Supercritical with the stable branch reaching V_c: the nonlinear critical speed is V_c.
+    let nl = j["nonlinear_critical_speed"].as_f64().unwrap();
+    assert!((nl / vc - 1.0).abs() < 1e-9, "{nl} vs {vc}");
+    let branches = j["branches"].as_array().unwrap();
+    assert!(!branches.is_empty());
+    for branch in branches {
+        for p in branch["points"].as_array().unwrap() {
+            let speed = p["speed"].as_f64().unwrap();
+            assert!(speed >= vc - 1e-9, "no cycle below a supercritical V_c: {speed}");
+            assert!(p["amplitude"].as_f64().unwrap() > 0.0 && p["period"].as_f64().unwrap() > 0.0);
+            assert!(p["stable"].is_boolean());
+            assert!(p["trivial_multiplier_defect"].as_f64().unwrap() < 1e-6);
+        }
+    }
+    for ramp in j["ramp_downs"].as_array().unwrap() {
+        let decay = ramp["decay_speed"].as_f64().unwrap();
+        assert!(decay < nl, "the motion decays below the nonlinear critical speed: {decay}");
+        assert_eq!(ramp["agrees"], true);
+    }
+    assert!(j["energy_balance"]["relative_imbalance"].as_f64().unwrap() < 1e-6);
+    let report = std::fs::read_to_string(out.join("report.md")).expect("report");
+    assert!(report.contains("| Hopf bifurcation | supercritical |"), "{report}");
+    for svg in ["bifurcation.svg", "ramp-down.svg", "phase-portrait.svg"] {
+        assert!(std::fs::read_to_string(out.join(svg)).expect(svg).starts_with("<svg"));
+    }
+}
+
+#[test]
+fn bad_input_is_refused_with_the_problem_named() {
+    let dir = scratch("bad");
+    let text = std::fs::read_to_string(root().join("vehicles/hunting-wheelset.toml")).unwrap();
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, text.replace("friction_coefficient = 0.3", "friction_coefficient = -0.3")).unwrap();
+    let (code, stdout, stderr) = xtask(&["hunting", &bad.display().to_string()]);
+    assert_eq!(code, 1, "{stdout}");
+    assert!(stderr.contains("nonlinear.friction_coefficient: the friction coefficient μ must be positive, found -0.3"), "{stderr}");
+    // A file without the table.
+    let (code, _, stderr) = xtask(&["hunting", "vehicles/passenger-coach.toml"]);
+    assert_eq!(code, 1);
+    assert!(stderr.contains("missing table [nonlinear]"), "{stderr}");
+    // Linear law without flange: nothing to hunt.
+    let linear = dir.join("linear.toml");
+    let start = text.find("\n[nonlinear]").unwrap();
+    std::fs::write(&linear, format!("{}\n[nonlinear]\ncreep_law = \"linear\"\n", &text[..start])).unwrap();
+    let (code, _, stderr) = xtask(&["hunting", &linear.display().to_string()]);
+    assert_eq!(code, 1);
+    assert!(stderr.contains("the model is linear"), "{stderr}");
+    // The JSON may not overwrite the input (refused before the study runs).
+    let good = dir.join("good.toml");
+    std::fs::write(&good, &text).unwrap();
+    let (code, _, stderr) = xtask(&["hunting", &good.display().to_string(), "--json", &good.display().to_string()]);
+    assert_eq!(code, 1, "{stderr}");
+    assert_eq!(std::fs::read_to_string(&good).unwrap(), text, "the input is untouched");
+}
