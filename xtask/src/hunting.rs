@@ -132,7 +132,11 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
         "Creep law `{}`{}{}. Amplitudes are the largest lateral displacement y + aψ of the leading wheelset over a \
          cycle ({length}); speeds in {speed}.\n",
         nl.creep_law,
-        if nl.creep_law.leading_degree().is_some() { format!(", μ = {}", sig(nl.friction_coefficient, 4)) } else { String::new() },
+        if nl.creep_law.leading_degree().is_some() {
+            format!(", μ = {}", sig(nl.friction_coefficient, 4))
+        } else {
+            String::new()
+        },
         nl.flange.map_or(", no flange contact".to_owned(), |f| format!(
             ", flange clearance δ = {} {length}, stiffness k_f = {}",
             sig(f.clearance, 4),
@@ -199,11 +203,20 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
          the lag.\n",
     );
     if !s.report_cycles.is_empty() {
-        r.push_str("\n## Cycles at the chosen speeds\n\n| speed | amplitude | frequency (Hz) | stable |\n|---|---|---|---|\n");
+        r.push_str(
+            "\n## Cycles at the chosen speeds\n\n| speed | amplitude | frequency (Hz) | stable |\n|---|---|---|---|\n",
+        );
         for (v, c) in &s.report_cycles {
             match c {
                 Ok(p) => {
-                    let _ = writeln!(r, "| {} | {} | {} | {} |", sig(*v, 5), sig(p.amplitude, 4), sig(1.0 / p.period, 5), p.stable);
+                    let _ = writeln!(
+                        r,
+                        "| {} | {} | {} | {} |",
+                        sig(*v, 5),
+                        sig(p.amplitude, 4),
+                        sig(1.0 / p.period, 5),
+                        p.stable
+                    );
                 }
                 Err(e) => {
                     let _ = writeln!(r, "| {} | — | — | {e} |", sig(*v, 5));
@@ -276,13 +289,28 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
     }
     let (_, speed) = units;
     println!("{} ({}, creep law {})", file.display(), vehicle.vehicle.kind(), s.vehicle.nonlinearity().creep_law);
-    println!("  linear critical speed     {} {speed} ({} Hz)", sig(s.linear_critical_speed, 6), sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 4));
+    println!(
+        "  linear critical speed     {} {speed} ({} Hz)",
+        sig(s.linear_critical_speed, 6),
+        sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 4)
+    );
     match &s.hopf {
-        Ok(h) => println!("  Hopf bifurcation          {}, a = {} ({})", h.kind.name(), sig(h.coefficient, 4), h.coefficient_kind()),
+        Ok(h) => println!(
+            "  Hopf bifurcation          {}, a = {} ({})",
+            h.kind.name(),
+            sig(h.coefficient, 4),
+            h.coefficient_kind()
+        ),
         Err(e) => println!("  Hopf bifurcation          none: {e}"),
     }
     match &s.nonlinear_critical {
-        Ok(n) => println!("  nonlinear critical speed  {} {speed} (between {} and {}; {})", sig(n.speed, 5), sig(n.bracket.0, 5), sig(n.bracket.1, 5), n.how),
+        Ok(n) => println!(
+            "  nonlinear critical speed  {} {speed} (between {} and {}; {})",
+            sig(n.speed, 5),
+            sig(n.bracket.0, 5),
+            sig(n.bracket.1, 5),
+            n.how
+        ),
         Err(e) => println!("  nonlinear critical speed  not found: {e}"),
     }
     for c in &s.ramps {
@@ -295,7 +323,14 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
     }
     for (v, c) in &s.report_cycles {
         match c {
-            Ok(p) => println!("  cycle at {} {speed}       amplitude {} {}, {} Hz, {}", sig(*v, 4), sig(p.amplitude, 4), units.0, sig(1.0 / p.period, 4), if p.stable { "stable" } else { "unstable" }),
+            Ok(p) => println!(
+                "  cycle at {} {speed}       amplitude {} {}, {} Hz, {}",
+                sig(*v, 4),
+                sig(p.amplitude, 4),
+                units.0,
+                sig(1.0 / p.period, 4),
+                if p.stable { "stable" } else { "unstable" }
+            ),
             Err(e) => println!("  cycle at {} {speed}       {e}", sig(*v, 4)),
         }
     }
@@ -307,7 +342,13 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
         .ramps
         .iter()
         .filter(|c| c.agrees == Some(false))
-        .map(|c| format!("the ramp-down at {} {speed}/s decayed at {}", sig(c.ramp.settings.rate, 3), c.ramp.decay_speed.map_or("—".into(), |v| sig(v, 5))))
+        .map(|c| {
+            format!(
+                "the ramp-down at {} {speed}/s decayed at {}",
+                sig(c.ramp.settings.rate, 3),
+                c.ramp.decay_speed.map_or("—".into(), |v| sig(v, 5))
+            )
+        })
         .collect();
     Ok((!disagreeing.is_empty()).then(|| {
         format!(

@@ -87,7 +87,10 @@ fn bad_input_is_refused_with_the_problem_named() {
     std::fs::write(&bad, text.replace("friction_coefficient = 0.3", "friction_coefficient = -0.3")).unwrap();
     let (code, stdout, stderr) = xtask(&["hunting", &bad.display().to_string()]);
     assert_eq!(code, 1, "{stdout}");
-    assert!(stderr.contains("nonlinear.friction_coefficient: the friction coefficient μ must be positive, found -0.3"), "{stderr}");
+    assert!(
+        stderr.contains("nonlinear.friction_coefficient: the friction coefficient μ must be positive, found -0.3"),
+        "{stderr}"
+    );
     // A file without the table.
     let (code, _, stderr) = xtask(&["hunting", "vehicles/passenger-coach.toml"]);
     assert_eq!(code, 1);

@@ -1,7 +1,7 @@
 //! Benchmarks (targets from issue #14): a wheelset bifurcation diagram of 200 speeds (< 1 s) and a
 //! 100 s ramp-down of a bogie vehicle (< 1 s).
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_main};
 use hunting::branch::trace_branch;
 use hunting::cycles::{shoot_cycle, shooting_options};
 use hunting::{HuntingVehicle, NonlinearVehicle, RampSettings, linear_critical_speed, ramp_down};
@@ -64,9 +64,12 @@ fn ramp(c: &mut Criterion) {
     });
 }
 
-criterion_group! {
-    name = benches;
-    config = Criterion::default().sample_size(10);
-    targets = bifurcation_diagram, ramp
+/// Private so that the function `criterion_group!` generates needs no docs.
+mod group {
+    criterion::criterion_group! {
+        name = benches;
+        config = criterion::Criterion::default().sample_size(10);
+        targets = super::bifurcation_diagram, super::ramp
+    }
 }
-criterion_main!(benches);
+criterion_main!(group::benches);

@@ -93,7 +93,13 @@ pub fn trace_branch(
     loop {
         let speed = current.speed + h;
         if beyond(speed) {
-            return Branch { origin: origin.into(), points, last: Some(current), end: "end of the speed range".into(), failed_at: None };
+            return Branch {
+                origin: origin.into(),
+                points,
+                last: Some(current),
+                end: "end of the speed range".into(),
+                failed_at: None,
+            };
         }
         // Secant prediction of the initial state and period from the last two cycles.
         let (mut guess, mut period) = (current.orbit.initial_state.clone(), current.period);

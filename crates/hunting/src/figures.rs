@@ -29,7 +29,8 @@ pub fn bifurcation_diagram(study: &HuntingStudy, length: &str, speed: &str) -> C
     let mut stable = Vec::new();
     let mut unstable = Vec::new();
     for branch in &study.branches {
-        let mut points: Vec<(f64, f64, bool)> = branch.points.iter().map(|p| (p.speed, p.amplitude, p.stable)).collect();
+        let mut points: Vec<(f64, f64, bool)> =
+            branch.points.iter().map(|p| (p.speed, p.amplitude, p.stable)).collect();
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
         stable.extend(runs(&points, true));
         unstable.extend(runs(&points, false));
@@ -47,7 +48,8 @@ pub fn bifurcation_diagram(study: &HuntingStudy, length: &str, speed: &str) -> C
             ramp.ramp.peaks.iter().map(|&(v, a)| (v, a)).collect(),
         ));
     }
-    chart = chart.with_series(Series::line("equilibrium", vec![(study.speed_range.0, 0.0), (study.speed_range.1, 0.0)]));
+    chart =
+        chart.with_series(Series::line("equilibrium", vec![(study.speed_range.0, 0.0), (study.speed_range.1, 0.0)]));
     chart = chart.with_vline(VLine::new(study.linear_critical_speed, "linear critical speed"));
     if let Ok(nc) = &study.nonlinear_critical {
         let amplitude = study.branches[0]
@@ -65,7 +67,11 @@ pub fn ramp_history(study: &HuntingStudy, length: &str, speed: &str) -> Option<C
     let ramp = &study.ramps.first()?.ramp;
     let points: Vec<(f64, f64)> = ramp.history.iter().map(|&(t, _, y)| (t, y)).collect();
     let mut chart = Chart::new(
-        format!("Ramp-down at {} {speed} per s from {} {speed}", sigfig::sig(ramp.settings.rate, 3), sigfig::sig(ramp.settings.start_speed, 4)),
+        format!(
+            "Ramp-down at {} {speed} per s from {} {speed}",
+            sigfig::sig(ramp.settings.rate, 3),
+            sigfig::sig(ramp.settings.start_speed, 4)
+        ),
         "time t (s)",
         format!("leading wheelset lateral displacement ({length})"),
     )

@@ -80,7 +80,11 @@ impl fmt::Display for HuntingFileError {
             if i > 0 {
                 writeln!(f)?;
             }
-            if key.is_empty() { write!(f, "{}: {message}", self.file)? } else { write!(f, "{}: {key}: {message}", self.file)? }
+            if key.is_empty() {
+                write!(f, "{}: {message}", self.file)?
+            } else {
+                write!(f, "{}: {key}: {message}", self.file)?
+            }
         }
         Ok(())
     }
@@ -140,11 +144,15 @@ impl HuntingVehicle {
                     file: e.file.clone(),
                     problems: e.problems.iter().map(|p| (p.key.clone(), p.kind.to_string())).collect(),
                 })
-                .and_then(|_| Err(HuntingFileError { file, problems: vec![(String::new(), "file too large".into())] }));
+                .and_then(|_| {
+                    Err(HuntingFileError { file, problems: vec![(String::new(), "file too large".into())] })
+                });
         }
         match std::fs::read_to_string(path) {
             Ok(text) => HuntingVehicle::from_toml_str(&text, &file),
-            Err(e) => Err(HuntingFileError { file, problems: vec![(String::new(), format!("cannot read the file: {e}"))] }),
+            Err(e) => {
+                Err(HuntingFileError { file, problems: vec![(String::new(), format!("cannot read the file: {e}"))] })
+            }
         }
     }
 }
@@ -231,7 +239,8 @@ fn read_table(
                 let names: Vec<String> = CreepLaw::ALL.iter().map(|l| format!("\"{l}\"")).collect();
                 let close = CreepLaw::ALL.iter().find(|l| edit_distance(&s.to_lowercase(), l.name()) <= 3);
                 let hint = close.map_or(String::new(), |l| format!(" (did you mean \"{l}\"?)"));
-                problems.push((key("creep_law"), format!("unknown creep law {s:?}{hint}; accepted: {}", names.join(", "))));
+                problems
+                    .push((key("creep_law"), format!("unknown creep law {s:?}{hint}; accepted: {}", names.join(", "))));
                 None
             }
         },
@@ -253,7 +262,10 @@ fn read_table(
         }
         (Some(CreepLaw::Linear), None) => Some(f64::INFINITY),
         (Some(law), None) => {
-            problems.push((key("friction_coefficient"), format!("missing required key (μ, required by creep_law = \"{law}\")")));
+            problems.push((
+                key("friction_coefficient"),
+                format!("missing required key (μ, required by creep_law = \"{law}\")"),
+            ));
             None
         }
         (_, Some(Err(e))) => {
@@ -302,7 +314,10 @@ fn read_table(
         Some(Ok(v)) => {
             problems.push((
                 key("speed_range"),
-                format!("expected two increasing speeds [lowest, highest]{}, found {v:?}", unit(units, Some(Dimension::Speed))),
+                format!(
+                    "expected two increasing speeds [lowest, highest]{}, found {v:?}",
+                    unit(units, Some(Dimension::Speed))
+                ),
             ));
             None
         }

@@ -139,7 +139,7 @@ pub fn hopf_point(
     let da = a1 * (-1.0 / (critical_speed * critical_speed));
     let dac = da.map(|x| Complex64::new(x, 0.0));
     let sigma = left.dot(&(&dac * &right)).re;
-    if !(sigma > 0.0) {
+    if sigma.is_nan() || sigma <= 0.0 {
         return Err(ModelError::Form(format!(
             "the critical eigenvalue does not cross into instability as the speed rises (Re dλ/dV = {sigma:e})"
         )));

@@ -22,6 +22,6 @@ pub use creep::CreepLaw;
 pub use cycles::{Cycle, EnergyBalance, energy_balance, shoot_cycle};
 pub use file::{HuntingFileError, HuntingVehicle, NonlinearSpec};
 pub use hopf::{HopfPoint, HopfType, hopf_point};
-pub use study::{HuntingStudy, study};
-pub use ramp::{RampDown, RampSettings, ramp_down};
 pub use model::{Flange, NonlinearVehicle, Nonlinearity, linear_critical_speed};
+pub use ramp::{RampDown, RampSettings, ramp_down};
+pub use study::{HuntingStudy, study};

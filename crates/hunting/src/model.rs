@@ -151,8 +151,11 @@ impl NonlinearVehicle {
                 for side in [1.0, -1.0] {
                     wheels.push(Wheel { lateral: body.lateral, yaw: body.yaw, offset, side });
                 }
-                let name =
-                    if several { format!("{}, wheelset {}", body.description, k + 1) } else { body.description.clone() };
+                let name = if several {
+                    format!("{}, wheelset {}", body.description, k + 1)
+                } else {
+                    body.description.clone()
+                };
                 axles.push(Axle { lateral: body.lateral, yaw: body.yaw, offset, name });
             }
         }
@@ -175,8 +178,9 @@ impl NonlinearVehicle {
         };
         let mut vehicle = vehicle;
         vehicle.sparse = [nonzero(&vehicle.mass_inverse), nonzero(&vehicle.damping), nonzero(&vehicle.stiffness)];
-        let finite = vehicle.mass_inverse.iter().chain(&vehicle.damping).chain(&vehicle.stiffness).all(|x| x.is_finite())
-            && [vehicle.conicity, vehicle.normal_load].iter().all(|x| x.is_finite());
+        let finite =
+            vehicle.mass_inverse.iter().chain(&vehicle.damping).chain(&vehicle.stiffness).all(|x| x.is_finite())
+                && [vehicle.conicity, vehicle.normal_load].iter().all(|x| x.is_finite());
         if !finite {
             return Err(ModelError::Form("the nonlinear model has a non-finite coefficient".into()));
         }

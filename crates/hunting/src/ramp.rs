@@ -81,7 +81,11 @@ pub struct RampDown {
 /// Runs the settling and the ramp-down of `vehicle`.
 pub fn ramp_down(vehicle: &NonlinearVehicle, settings: &RampSettings) -> Result<RampDown, String> {
     let ok = |x: f64| x.is_finite() && x > 0.0;
-    if !(ok(settings.rate) && ok(settings.end_speed) && settings.start_speed > settings.end_speed && ok(settings.settle_time)) {
+    if !(ok(settings.rate)
+        && ok(settings.end_speed)
+        && settings.start_speed > settings.end_speed
+        && ok(settings.settle_time))
+    {
         return Err(format!(
             "the ramp-down needs a positive rate and settling time and V_start > V_end > 0 (rate {}, V {} → {})",
             settings.rate, settings.start_speed, settings.end_speed
@@ -99,29 +103,36 @@ pub fn ramp_down(vehicle: &NonlinearVehicle, settings: &RampSettings) -> Result<
     let mut steps = 0;
     let mut crossings: Vec<f64> = Vec::new();
     let mut last = displacement(&x0);
-    let settled = simulate(vehicle, &x0, (0.0, settings.settle_time), |_| settings.start_speed, &settings.integrator, |step| {
-        steps += 1;
-        let (t0, t1) = (step.start_time(), step.end_time());
-        if t1 >= late {
-            for j in 1..=SAMPLES_PER_STEP {
-                let t = t0 + (t1 - t0) * j as f64 / SAMPLES_PER_STEP as f64;
-                step.state_at(t, &mut x);
-                let y = displacement(&x);
-                settled_amplitude = settled_amplitude.max(y.abs());
-                if last < 0.0 && y >= 0.0 {
-                    let previous_t = t - (t1 - t0) / SAMPLES_PER_STEP as f64;
-                    crossings.push(previous_t + (t - previous_t) * (-last) / (y - last));
+    let settled = simulate(
+        vehicle,
+        &x0,
+        (0.0, settings.settle_time),
+        |_| settings.start_speed,
+        &settings.integrator,
+        |step| {
+            steps += 1;
+            let (t0, t1) = (step.start_time(), step.end_time());
+            if t1 >= late {
+                for j in 1..=SAMPLES_PER_STEP {
+                    let t = t0 + (t1 - t0) * j as f64 / SAMPLES_PER_STEP as f64;
+                    step.state_at(t, &mut x);
+                    let y = displacement(&x);
+                    settled_amplitude = settled_amplitude.max(y.abs());
+                    if last < 0.0 && y >= 0.0 {
+                        let previous_t = t - (t1 - t0) / SAMPLES_PER_STEP as f64;
+                        crossings.push(previous_t + (t - previous_t) * (-last) / (y - last));
+                    }
+                    last = y;
                 }
-                last = y;
             }
-        }
-        ControlFlow::Continue(())
-    })
+            ControlFlow::Continue(())
+        },
+    )
     .map_err(|e| format!("settling at V = {}: {e}", sigfig::sig(settings.start_speed, 6)))?;
     let threshold = DECAY_FRACTION * settled_amplitude;
-    let settled_period = (crossings.len() >= 2)
-        .then(|| (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64);
-    if !(settled_amplitude > 0.0) {
+    let settled_period =
+        (crossings.len() >= 2).then(|| (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64);
+    if settled_amplitude.is_nan() || settled_amplitude <= 0.0 {
         return Err("the motion died out while settling at the start speed: there is no hunting to ramp down".into());
     }
     // 2. Ramp.
@@ -141,7 +152,7 @@ pub fn ramp_down(vehicle: &NonlinearVehicle, settings: &RampSettings) -> Result<
             let t = t0 + (t1 - t0) * j as f64 / SAMPLES_PER_STEP as f64;
             step.state_at(t, &mut x);
             let y = displacement(&x);
-            if sample_count % stride == 0 {
+            if sample_count.is_multiple_of(stride) {
                 history.push((t, speed(t), y));
             }
             sample_count += 1;
@@ -157,7 +168,11 @@ pub fn ramp_down(vehicle: &NonlinearVehicle, settings: &RampSettings) -> Result<
             }
             previous = [b, y];
         }
-        if settings.stop_when_decayed && quiet >= QUIET_PEAKS { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+        if settings.stop_when_decayed && quiet >= QUIET_PEAKS {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
     })
     .map_err(|e| format!("ramping down from V = {}: {e}", sigfig::sig(settings.start_speed, 6)))?;
     let decayed = ramp.stopped_early || quiet >= QUIET_PEAKS;
@@ -167,5 +182,10 @@ pub fn ramp_down(vehicle: &NonlinearVehicle, settings: &RampSettings) -> Result<
         settled_amplitude,
         settled_state: settled.state.as_slice().to_vec(),
         settled_period,
-        threshold, decay_speed, peaks, history, steps })
+        threshold,
+        decay_speed,
+        peaks,
+        history,
+        steps,
+    })
 }

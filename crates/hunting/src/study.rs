@@ -19,12 +19,12 @@
 //!    expected value, and below `V_nl` plus the fold's bracket.
 
 use crate::branch::{Branch, BranchPoint, trace_branch};
+use crate::creep::CreepLaw;
 use crate::cycles::{EnergyBalance, axle_history, energy_balance, shoot_cycle, shooting_options};
 use crate::file::HuntingVehicle;
 use crate::hopf::{HopfPoint, HopfType, hopf_point};
 use crate::model::{NonlinearVehicle, linear_critical_speed};
 use crate::ramp::{RampDown, RampSettings, ramp_down};
-use crate::creep::CreepLaw;
 use numeric::Dopri5Options;
 
 /// Default ramp rate as a fraction of `V_c` per second.
@@ -137,16 +137,28 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     let first = ramp_down(&vehicle, &ramp_settings(rate))?;
     let period_guess = first.settled_period.unwrap_or(2.0 * std::f64::consts::PI / omega);
     let top = shoot_cycle(&vehicle, &first.settled_state, period_guess, speed_range.1, 0, &options)?;
-    let energy = energy_balance(&vehicle, top.orbit.initial_state.as_slice(), top.period, top.speed, &options.flow.integrator)?;
-    let phase_portrait = axle_history(&vehicle, top.orbit.initial_state.as_slice(), top.period, top.speed, 0, &options.flow.integrator)?
-        .into_iter()
-        .map(|(_, y, v)| (y, v))
-        .collect();
+    let energy =
+        energy_balance(&vehicle, top.orbit.initial_state.as_slice(), top.period, top.speed, &options.flow.integrator)?;
+    let phase_portrait =
+        axle_history(&vehicle, top.orbit.initial_state.as_slice(), top.period, top.speed, 0, &options.flow.integrator)?
+            .into_iter()
+            .map(|(_, y, v)| (y, v))
+            .collect();
     let top_cycle = BranchPoint::of(&top);
     // 4. Branches.
     let step = (speed_range.1 - speed_range.0) / BRANCH_STEPS;
     let min_amplitude = 1e-3 * top.amplitude;
-    let large = trace_branch(&vehicle, top, -step, -step, speed_range.0, min_amplitude, 0, &options, "the large-amplitude cycle at the top speed");
+    let large = trace_branch(
+        &vehicle,
+        top,
+        -step,
+        -step,
+        speed_range.0,
+        min_amplitude,
+        0,
+        &options,
+        "the large-amplitude cycle at the top speed",
+    );
     let mut branches = vec![large];
     if let Ok(h) = &hopf {
         let side = if h.kind == HopfType::Supercritical { 1.0 } else { -1.0 };
@@ -156,10 +168,21 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
         let excess = h.coefficient.abs() * target.powi(h.degree as i32 - 1) / h.growth_rate_slope;
         let speed = vc + side * excess.min(0.5 * step);
         if let Some(r) = h.predicted_amplitude(speed)
-            && let Ok(c) = shoot_cycle(&vehicle, &h.cycle_state(r, 0.0), 2.0 * std::f64::consts::PI / omega, speed, 0, &options)
+            && let Ok(c) =
+                shoot_cycle(&vehicle, &h.cycle_state(r, 0.0), 2.0 * std::f64::consts::PI / omega, speed, 0, &options)
         {
             let limit = if side > 0.0 { speed_range.1 } else { speed_range.0 };
-            branches.push(trace_branch(&vehicle, c, side * excess.min(0.5 * step), side * step, limit, 0.2 * target, 0, &options, "the Hopf point"));
+            branches.push(trace_branch(
+                &vehicle,
+                c,
+                side * excess.min(0.5 * step),
+                side * step,
+                limit,
+                0.2 * target,
+                0,
+                &options,
+                "the Hopf point",
+            ));
         }
     }
     // The nonlinear critical speed from the large-amplitude branch.
@@ -171,7 +194,8 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
         Ok(NonlinearCritical {
             speed: vc,
             bracket: (vc, lowest_stable),
-            how: "the Hopf point: the stable branch shrinks into the supercritical bifurcation at V_c, no fold below".into(),
+            how: "the Hopf point: the stable branch shrinks into the supercritical bifurcation at V_c, no fold below"
+                .into(),
         })
     } else if let Some(failed) = large.failed_at {
         if hopf.as_ref().is_ok_and(|h| h.kind == HopfType::Supercritical) && (failed - vc).abs() <= 2.0 * step {
@@ -215,24 +239,25 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     let second = ramp_down(&vehicle, &ramp_settings(rate / 2.0))?;
     let ramps = vec![compare(first), compare(second)];
     // Cycles at the report speeds, shot from the nearest point of any branch.
-    let report_cycles = spec
-        .report_speeds
-        .iter()
-        .map(|&speed| {
-            let nearest = branches
-                .iter()
-                .flat_map(|b| &b.points)
-                .min_by(|a, b| (a.speed - speed).abs().total_cmp(&(b.speed - speed).abs()));
-            let result = match nearest {
-                None => Err("no branch".to_owned()),
-                Some(p) if (p.speed - speed).abs() > 2.0 * step => {
-                    Err(format!("no cycle traced within {} of this speed", sigfig::sig(2.0 * step, 3)))
-                }
-                Some(p) => shoot_cycle(&vehicle, &p.initial_state, p.period, speed, 0, &options).map(|c| BranchPoint::of(&c)),
-            };
-            (speed, result)
-        })
-        .collect();
+    let report_cycles =
+        spec.report_speeds
+            .iter()
+            .map(|&speed| {
+                let nearest = branches
+                    .iter()
+                    .flat_map(|b| &b.points)
+                    .min_by(|a, b| (a.speed - speed).abs().total_cmp(&(b.speed - speed).abs()));
+                let result = match nearest {
+                    None => Err("no branch".to_owned()),
+                    Some(p) if (p.speed - speed).abs() > 2.0 * step => {
+                        Err(format!("no cycle traced within {} of this speed", sigfig::sig(2.0 * step, 3)))
+                    }
+                    Some(p) => shoot_cycle(&vehicle, &p.initial_state, p.period, speed, 0, &options)
+                        .map(|c| BranchPoint::of(&c)),
+                };
+                (speed, result)
+            })
+            .collect();
     Ok(HuntingStudy {
         vehicle,
         linear_critical_speed: vc,

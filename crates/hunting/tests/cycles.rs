@@ -38,8 +38,14 @@ fn check_near_hopf(file: &str, law: CreepLaw, delta: f64, expected: HopfType) {
         assert!(cycle.orbit.multipliers.trivial_defect() < 1e-8, "{file}: trivial multiplier");
         // Period near 2π/ω.
         assert!((cycle.period * w / (2.0 * std::f64::consts::PI) - 1.0).abs() < 1e-2, "{file}: period");
-        let energy = cycles::energy_balance(&m, cycle.orbit.initial_state.as_slice(), cycle.period, speed, &options.flow.integrator)
-            .unwrap();
+        let energy = cycles::energy_balance(
+            &m,
+            cycle.orbit.initial_state.as_slice(),
+            cycle.period,
+            speed,
+            &options.flow.integrator,
+        )
+        .unwrap();
         assert!(energy.relative_imbalance() < 1e-7, "{file}: energy imbalance {:e}", energy.relative_imbalance());
         scaled.push(cycle.amplitude / d.powf(1.0 / (k - 1.0)));
     }

@@ -13,8 +13,13 @@ use numeric::{DMatrix, SpeedDependentSystem, VectorField};
 use raildyn::Vehicle;
 use std::path::Path;
 
-const FILES: [&str; 5] =
-    ["wickens-wheelset.toml", "wickens-bogie.toml", "flexible-bogie.toml", "freight-wagon.toml", "passenger-coach.toml"];
+const FILES: [&str; 5] = [
+    "wickens-wheelset.toml",
+    "wickens-bogie.toml",
+    "flexible-bogie.toml",
+    "freight-wagon.toml",
+    "passenger-coach.toml",
+];
 
 fn vehicle(file: &str) -> Vehicle {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles").join(file);
