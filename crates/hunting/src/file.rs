@@ -11,6 +11,7 @@
 //! speed_range = [20.0, 80.0]         # speeds of the bifurcation diagram [m/s or ft/s]; optional
 //! ramp_rate = 0.2                    # deceleration of the ramp-down [m/s² or ft/s²]; optional
 //! report_speeds = [50.0, 60.0]       # speeds at which the cycle is reported; optional
+//! branch_steps = 40                  # speed steps of a branch over the range; optional (4–400)
 //! ```
 //!
 //! Values are in the file's units. The rest of the file is read by [`raildyn::Vehicle`], which
@@ -38,7 +39,11 @@ const KEYS: &[(&str, &str, Option<Dimension>)] = &[
     ("speed_range", "[lowest, highest] speed of the bifurcation diagram", Some(Dimension::Speed)),
     ("ramp_rate", "the deceleration of the ramp-down", None),
     ("report_speeds", "speeds at which the cycle's amplitude and frequency are reported", Some(Dimension::Speed)),
+    ("branch_steps", "speed steps of a branch over the speed range", None),
 ];
+
+/// The admissible `branch_steps`.
+pub const BRANCH_STEPS_RANGE: (usize, usize) = (4, 400);
 
 /// Largest number of `report_speeds`.
 pub const MAX_REPORT_SPEEDS: usize = 50;
@@ -54,6 +59,8 @@ pub struct NonlinearSpec {
     pub ramp_rate: Option<f64>,
     /// Speeds at which the cycle is reported.
     pub report_speeds: Vec<f64>,
+    /// Speed steps of a branch over the speed range, if given.
+    pub branch_steps: Option<usize>,
 }
 
 /// A vehicle file with its `[nonlinear]` table.
@@ -346,6 +353,18 @@ fn read_table(
             None
         }
     };
+    let (fewest, most) = BRANCH_STEPS_RANGE;
+    let branch_steps = match entries.get("branch_steps") {
+        None => Some(None),
+        Some(toml::Value::Integer(k)) if (fewest as i64..=most as i64).contains(k) => Some(Some(*k as usize)),
+        Some(other) => {
+            problems.push((
+                key("branch_steps"),
+                format!("expected a whole number from {fewest} to {most}, found {}", describe(other)),
+            ));
+            None
+        }
+    };
     if problems.len() > start {
         return None;
     }
@@ -354,5 +373,6 @@ fn read_table(
         speed_range: speed_range?,
         ramp_rate: ramp_rate?,
         report_speeds: report_speeds?,
+        branch_steps: branch_steps?,
     })
 }

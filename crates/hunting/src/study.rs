@@ -30,8 +30,8 @@ use numeric::Dopri5Options;
 /// Default ramp rate as a fraction of `V_c` per second.
 pub const DEFAULT_RAMP_FRACTION: f64 = 0.01;
 
-/// Speed steps of a branch over the speed range.
-pub const BRANCH_STEPS: f64 = 40.0;
+/// Speed steps of a branch over the speed range, unless the file says otherwise.
+pub const BRANCH_STEPS: usize = 40;
 
 /// The nonlinear critical speed and how it was found.
 #[derive(Clone, Debug)]
@@ -146,7 +146,7 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
             .collect();
     let top_cycle = BranchPoint::of(&top);
     // 4. Branches.
-    let step = (speed_range.1 - speed_range.0) / BRANCH_STEPS;
+    let step = (speed_range.1 - speed_range.0) / spec.branch_steps.unwrap_or(BRANCH_STEPS) as f64;
     let min_amplitude = 1e-3 * top.amplitude;
     let large = trace_branch(
         &vehicle,

@@ -105,6 +105,10 @@ fn every_problem_is_named_with_key_value_and_reason() {
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nreport_speeds = [40.0, -1.0]\n",
             "nonlinear.report_speeds: element 2: a speed must be positive, found -1.0",
         ),
+        (
+            "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nbranch_steps = 2.5\n",
+            "nonlinear.branch_steps: expected a whole number from 4 to 400, found the number 2.5",
+        ),
         ("", "nonlinear: missing table [nonlinear]"),
     ];
     for (table, expected) in cases {
