@@ -18,7 +18,7 @@ use num_bigint::{BigInt, BigUint};
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// Multiplication modulo `p` through 128 bits.
-fn mul_mod(a: u64, b: u64, p: u64) -> u64 {
+pub(crate) fn mul_mod(a: u64, b: u64, p: u64) -> u64 {
     ((a as u128 * b as u128) % p as u128) as u64
 }
 
@@ -34,7 +34,7 @@ fn pow_mod(mut a: u64, mut e: u64, p: u64) -> u64 {
     r
 }
 
-fn inv_mod(a: u64, p: u64) -> u64 {
+pub(crate) fn inv_mod(a: u64, p: u64) -> u64 {
     pow_mod(a, p - 2, p)
 }
 
@@ -134,7 +134,7 @@ fn is_prime(n: u64) -> bool {
 }
 
 /// Primes below `2^62`, descending.
-fn primes() -> impl Iterator<Item = u64> {
+pub(crate) fn primes() -> impl Iterator<Item = u64> {
     let mut candidate = (1u64 << 62) - 1;
     std::iter::from_fn(move || {
         while !is_prime(candidate) {
@@ -146,7 +146,7 @@ fn primes() -> impl Iterator<Item = u64> {
     })
 }
 
-fn residue(c: &BigInt, p: u64) -> u64 {
+pub(crate) fn residue(c: &BigInt, p: u64) -> u64 {
     let r = (c % BigInt::from(p)).to_i128().expect("a residue fits");
     (if r < 0 { r + p as i128 } else { r }) as u64
 }

@@ -7,14 +7,22 @@
 //! until Descartes' rule of signs, applied to the image of the interval under
 //! `x ↦ 1/(x+1)`, counts 0 or 1 sign variations (0: no root; 1: exactly one,
 //! simple, root). Only integer additions and shifts are used (Taylor shifts by 1
-//! and scalings by 2), so every interval is exact. Roots of even multiplicity
-//! make the count stall; a depth limit reports them instead of looping.
+//! and scalings by 2), so every interval is exact.
+//!
+//! Descartes' count stalls at a multiple root, so the roots isolated are those of the
+//! square-free part `p / gcd(p, p′)` ([`IntPoly::square_free_part`]): the same roots, each
+//! simple. Most polynomials met are square-free already; that is proved cheaply first
+//! (`gcd(p mod q, p′ mod q) = 1` for a prime `q ∤ lc(p)` implies `gcd(p, p′) = 1` over ℤ),
+//! and only otherwise is the gcd computed exactly (primitive pseudo-remainder sequence).
+//! A depth limit still stops roots closer than `2^-4096` instead of looping.
 //!
 //! Intervals are [`Rational`] endpoints; [`IntPoly::refine`] bisects an isolating
 //! interval exactly until it is narrower than a requested width.
 
+use crate::modular::{inv_mod, mul_mod, primes, residue};
 use crate::rational::Rational;
 use num_bigint::{BigInt, Sign};
+use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 /// A univariate polynomial with integer coefficients, `coefficients[i]` multiplying `xⁱ`.
@@ -112,7 +120,26 @@ impl IntPoly {
         }
     }
 
-    /// The positive real roots, isolated, in decreasing order.
+    /// `p′`.
+    pub fn derivative(&self) -> IntPoly {
+        IntPoly::new(self.coefficients.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect())
+    }
+
+    /// The square-free part `p / gcd(p, p′)`: the same roots, each simple, and the sign of `p`'s leading
+    /// coefficient. `p` itself, unchanged, when it is square-free already (the usual case).
+    pub fn square_free_part(&self) -> IntPoly {
+        if self.degree().is_none_or(|d| d == 0) {
+            return self.clone();
+        }
+        let derivative = self.derivative();
+        if coprime_modulo_a_prime(self, &derivative) {
+            return self.clone();
+        }
+        let g = gcd(self, &derivative);
+        if g.degree() == Some(0) { self.clone() } else { exact_quotient(self, &g) }
+    }
+
+    /// The positive real roots (each once, whatever its multiplicity), isolated, in decreasing order.
     pub fn positive_roots(&self) -> Result<Vec<RootInterval>, IsolationError> {
         let mut out = Vec::new();
         self.positive_roots_while(|_| true, &mut out)?;
@@ -127,6 +154,7 @@ impl IntPoly {
         out: &mut Vec<RootInterval>,
     ) -> Result<(), IsolationError> {
         let (p, _) = self.without_zero_roots();
+        let p = p.square_free_part();
         let Some(degree) = p.degree() else {
             return Ok(());
         };
@@ -201,17 +229,25 @@ impl IntPoly {
         Ok(())
     }
 
-    /// Bisects an isolating interval of a root of `self` exactly until it is at most `width` wide.
+    /// Bisects an isolating interval of a root of `self` exactly until it is at most `width` wide
+    /// (on the square-free part when the root has even multiplicity, where `self` keeps its sign).
     pub fn refine(&self, interval: &RootInterval, width: &Rational) -> RootInterval {
         let (mut a, mut b) = match interval {
             RootInterval::Exact(_) => return interval.clone(),
             RootInterval::Open(a, b) => (a.clone(), b.clone()),
         };
-        let sign_a = self.sign_at(&a);
+        let square_free;
+        let p = if self.sign_at(&a) * self.sign_at(&b) < 0 {
+            self
+        } else {
+            square_free = self.square_free_part();
+            &square_free
+        };
+        let sign_a = p.sign_at(&a);
         let half = Rational::HALF;
         while &(&b - &a) > width {
             let mid = &(&a + &b) * &half;
-            match self.sign_at(&mid) {
+            match p.sign_at(&mid) {
                 0 => return RootInterval::Exact(mid),
                 s if s == sign_a => a = mid,
                 _ => b = mid,
@@ -219,6 +255,103 @@ impl IntPoly {
         }
         RootInterval::Open(a, b)
     }
+}
+
+/// Coefficients modulo `q`, constant first, without trailing zeros.
+fn modulo(p: &IntPoly, q: u64) -> Vec<u64> {
+    let mut c: Vec<u64> = p.coefficients.iter().map(|x| residue(x, q)).collect();
+    while c.last() == Some(&0) {
+        c.pop();
+    }
+    c
+}
+
+/// True when `gcd(a mod q, b mod q)` is a constant for a prime `q` that divides neither leading
+/// coefficient; then `gcd(a, b) = 1` over ℤ (a common factor of degree k ≥ 1 would reduce to one
+/// of degree k mod q, its leading coefficient dividing theirs). False proves nothing.
+fn coprime_modulo_a_prime(a: &IntPoly, b: &IntPoly) -> bool {
+    let Some(q) = primes().take(8).find(|&q| {
+        let lead = |p: &IntPoly| p.coefficients.last().is_some_and(|c| residue(c, q) != 0);
+        lead(a) && lead(b)
+    }) else {
+        return false;
+    };
+    let (mut x, mut y) = (modulo(a, q), modulo(b, q));
+    while !y.is_empty() {
+        let inverse = inv_mod(*y.last().expect("non-empty"), q);
+        while x.len() >= y.len() {
+            let factor = mul_mod(*x.last().expect("non-empty"), inverse, q);
+            let shift = x.len() - y.len();
+            for (i, c) in y.iter().enumerate() {
+                x[shift + i] = (x[shift + i] + q - mul_mod(factor, *c, q)) % q;
+            }
+            while x.last() == Some(&0) {
+                x.pop();
+            }
+        }
+        std::mem::swap(&mut x, &mut y);
+    }
+    x.len() == 1
+}
+
+/// `p` divided by the gcd of its coefficients, with a positive leading coefficient.
+fn primitive_part(p: &IntPoly) -> IntPoly {
+    let content = p.coefficients.iter().fold(BigInt::zero(), |g, c| g.gcd(c));
+    let negative = p.coefficients.last().is_some_and(|c| c.is_negative());
+    let content = if negative { -content } else { content };
+    if content.is_zero() || content.is_one() {
+        return p.clone();
+    }
+    IntPoly::new(p.coefficients.iter().map(|c| c / &content).collect())
+}
+
+/// `gcd(a, b)` over ℤ, primitive with a positive leading coefficient, by the primitive
+/// pseudo-remainder sequence (exact; the contents removed at every step keep the numbers small).
+fn gcd(a: &IntPoly, b: &IntPoly) -> IntPoly {
+    let (mut x, mut y) = (primitive_part(a), primitive_part(b));
+    if x.coefficients.len() < y.coefficients.len() {
+        std::mem::swap(&mut x, &mut y);
+    }
+    while !y.is_zero() {
+        // lead(y)^k · x = quotient · y + r, the quotient's terms taken one at a time.
+        let lead = y.coefficients.last().expect("non-zero").clone();
+        let mut r = x.coefficients.clone();
+        while r.len() >= y.coefficients.len() {
+            let top = r.last().expect("non-empty").clone();
+            let shift = r.len() - y.coefficients.len();
+            for c in r.iter_mut() {
+                *c *= &lead;
+            }
+            for (i, c) in y.coefficients.iter().enumerate() {
+                r[shift + i] -= &top * c;
+            }
+            while r.last().is_some_and(Zero::is_zero) {
+                r.pop();
+            }
+        }
+        let r = IntPoly::new(r);
+        x = y;
+        y = if r.is_zero() { r } else { primitive_part(&r) };
+    }
+    x
+}
+
+/// `p / g` for a primitive `g` that divides `p` (by Gauss's lemma the quotient has integer
+/// coefficients, so every division below is exact).
+fn exact_quotient(p: &IntPoly, g: &IntPoly) -> IntPoly {
+    let dg = g.coefficients.len() - 1;
+    let lead = &g.coefficients[dg];
+    let mut r = p.coefficients.clone();
+    let mut q = vec![BigInt::zero(); r.len() - dg];
+    for k in (0..q.len()).rev() {
+        let c = &r[k + dg] / lead;
+        for (i, x) in g.coefficients.iter().enumerate() {
+            r[k + i] -= &c * x;
+        }
+        q[k] = c;
+    }
+    debug_assert!(r.iter().all(Zero::is_zero), "g divides p");
+    IntPoly::new(q)
 }
 
 /// Descartes' count for roots of `q` in `(0, 1)`: sign variations of `(x+1)^d q(1/(x+1))`.
@@ -340,6 +473,55 @@ mod tests {
     fn close_roots_are_separated() {
         let p = product_of_roots(&[(1_000_000, 1_000_001), (1, 1)]);
         assert_eq!(p.positive_roots().unwrap().len(), 2);
+    }
+
+    #[test]
+    fn repeated_roots_are_isolated_once_each() {
+        // (x − 3)² (2x − 1) (x + 2)³ (x² + 1): 3 twice, 1/2 once, −2 three times, no other real root.
+        let base = product_of_roots(&[(3, 1), (3, 1), (1, 2), (-2, 1), (-2, 1), (-2, 1)]);
+        let p = IntPoly::new({
+            let mut c = vec![BigInt::zero(); base.coefficients().len() + 2];
+            for (i, a) in base.coefficients().iter().enumerate() {
+                c[i] += a;
+                c[i + 2] += a;
+            }
+            c
+        });
+        let s = p.square_free_part();
+        // The square-free part is (x − 3)(2x − 1)(x + 2)(x² + 1) up to a positive factor.
+        let expected = {
+            let b = product_of_roots(&[(3, 1), (1, 2), (-2, 1)]);
+            let mut c = vec![BigInt::zero(); b.coefficients().len() + 2];
+            for (i, a) in b.coefficients().iter().enumerate() {
+                c[i] += a;
+                c[i + 2] += a;
+            }
+            IntPoly::new(c)
+        };
+        assert_eq!(s, expected);
+        let roots = p.positive_roots().unwrap();
+        assert_eq!(roots.len(), 2, "{roots:?}");
+        let width = Rational::new(1, 1_000_000_000_000).unwrap();
+        for (interval, root) in roots.iter().zip([3.0, 0.5]) {
+            // Refined on p itself, which keeps its sign through the double root at 3.
+            let (a, b) = p.refine(interval, &width).bounds();
+            assert!(a.to_f64() <= root && root <= b.to_f64() && &b - &a <= width, "{root} not in [{a}, {b}]");
+        }
+        // Square-free polynomials come back unchanged (no content removed, no sign change).
+        let q = poly(&[-4, 0, 2]);
+        assert_eq!(q.square_free_part(), q);
+    }
+
+    #[test]
+    fn an_irrational_double_root_is_found_once() {
+        // (x² − 2)² (x − 5) = x⁵ − 5x⁴ − 4x³ + 20x² + 4x − 20.
+        let p = poly(&[-20, 4, 20, -4, -5, 1]);
+        assert_eq!(p.square_free_part(), poly(&[10, -2, -5, 1]));
+        let roots = p.positive_roots().unwrap();
+        assert_eq!(roots.len(), 2);
+        let width = Rational::new(1, 1_000_000_000_000).unwrap();
+        let (a, b) = p.refine(&roots[1], &width).bounds();
+        assert!(a.to_f64() <= 2f64.sqrt() && 2f64.sqrt() <= b.to_f64(), "[{a}, {b}]");
     }
 
     #[test]
