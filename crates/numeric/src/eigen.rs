@@ -64,7 +64,16 @@ pub(crate) fn eigenvalues_into(a: &DMatrix<f64>, out: &mut Vec<Complex64>) -> Re
         }
         out.clear();
     }
-    out.extend(schur_eigenvalues(a)?);
+    match schur_eigenvalues(a) {
+        Ok(values) => out.extend(values),
+        // Both QR solvers stall on some matrices (a two-axle vehicle of the random sample at
+        // 0.5 m/s, in the test below); the same matrix in reversed coordinate order, P A Pᵀ with P the
+        // reversal, has exactly the same eigenvalues and a different Hessenberg form, on which they
+        // converge.
+        Err(e) => {
+            out.extend(schur_eigenvalues(&DMatrix::from_fn(n, n, |i, j| a[(n - 1 - i, n - 1 - j)])).map_err(|_| e)?)
+        }
+    }
     Ok(())
 }
 
@@ -308,6 +317,128 @@ pub fn mode_shape(vector: &[Complex64], reference: usize) -> Result<ModeShape> {
         amplitude_ratio: relative.iter().map(|z| z.norm()).collect(),
         phase_degrees: relative.iter().map(|z| z.arg().to_degrees()).collect(),
     })
+}
+
+#[cfg(test)]
+mod stalling_tests {
+    use super::*;
+
+    /// The state matrix of a two-axle vehicle of the random sample at 0.5 m/s (raildyn's
+    /// `tests/assemblies.rs`, seed 0x5eed_1002, vehicle #39), on which both QR solvers stalled.
+    fn stalling() -> DMatrix<f64> {
+        let mut a = DMatrix::zeros(12, 12);
+        for i in 0..6 {
+            a[(i, i + 6)] = 1.0;
+        }
+        let rows: [[f64; 12]; 6] = [
+            [
+                -2.2141317365269465e3,
+                0.0,
+                1.1070658682634732e3,
+                0.0,
+                1.1070658682634732e3,
+                0.0,
+                -2.6299401197604793e0,
+                0.0,
+                1.3149700598802396e0,
+                0.0,
+                1.3149700598802396e0,
+                0.0,
+            ],
+            [
+                0.0,
+                -2.5808508824953547e3,
+                2.6873473942312637e2,
+                6.660743791475942e1,
+                -2.6873473942312637e2,
+                6.660743791475942e1,
+                0.0,
+                -3.16732005218017e0,
+                3.1920244903352746e-1,
+                1.3001207319140082e-1,
+                -3.1920244903352746e-1,
+                1.3001207319140082e-1,
+            ],
+            [
+                1.0075204359673024e4,
+                4.5882480653950945e4,
+                -1.0262724768891088e4,
+                5.885558583106266e3,
+                0.0,
+                0.0,
+                1.1967302452316074e1,
+                5.449909536784741e1,
+                -1.1783084468664849e4,
+                0.0,
+                0.0,
+                0.0,
+            ],
+            [
+                0.0,
+                2.385192633672419e4,
+                -6.823443004626957e3,
+                -2.385192633672419e4,
+                0.0,
+                0.0,
+                0.0,
+                4.655693853011771e1,
+                0.0,
+                -2.602538588410104e4,
+                0.0,
+                0.0,
+            ],
+            [
+                1.0075204359673024e4,
+                -4.5882480653950945e4,
+                0.0,
+                0.0,
+                -1.0262724768891088e4,
+                5.885558583106266e3,
+                1.1967302452316074e1,
+                -5.449909536784741e1,
+                0.0,
+                0.0,
+                -1.1783084468664849e4,
+                0.0,
+            ],
+            [
+                0.0,
+                2.385192633672419e4,
+                0.0,
+                0.0,
+                -6.823443004626957e3,
+                -2.385192633672419e4,
+                0.0,
+                4.655693853011771e1,
+                0.0,
+                0.0,
+                0.0,
+                -2.602538588410104e4,
+            ],
+        ];
+        for (i, row) in rows.iter().enumerate() {
+            for (k, x) in row.iter().enumerate() {
+                a[(i + 6, k)] = *x;
+            }
+        }
+        a
+    }
+
+    #[test]
+    fn a_matrix_on_which_qr_stalls_has_its_eigenvalues() {
+        let a = stalling();
+        let values = eigenvalues(&a).expect("converges in reversed order");
+        assert_eq!(values.len(), 12);
+        // Each is an eigenvalue: A − λI is singular to rounding (smallest singular value tiny).
+        for z in &values {
+            let m = a.map(|x| Complex64::new(x, 0.0)) - DMatrix::<Complex64>::identity(12, 12) * *z;
+            let sigma = m.singular_values().min();
+            assert!(sigma <= 1e-9 * a.norm(), "{z}: smallest singular value {sigma}");
+        }
+        // The trace is the sum of the eigenvalues.
+        let sum: Complex64 = values.iter().sum();
+        assert!((sum.re - a.trace()).abs() <= 1e-9 * a.trace().abs() && sum.im.abs() <= 1e-6, "{sum} vs {}", a.trace());
+    }
 }
 
 #[cfg(test)]

@@ -252,8 +252,19 @@ impl SpeedDependentSystem for VehicleSystem {
     }
 }
 
+/// Widest step of the initial grid of the eigenvalue scan, in `ln V` (about 10 % in speed).
+///
+/// The scan's refinement finds a window of instability between two stable samples only when the
+/// sampled real parts show a trace of it. With the scan's default ten intervals over `[0.5, 500]`
+/// (a factor 2 in speed per step) a flexible bogie of the random sample, unstable from 81.5 to
+/// 96.8 m/s and again from 133.3 m/s, was reported critical at 133.3 m/s; the exact-in-speed
+/// Hurwitz minor found 81.5 m/s. Ten percent steps put samples inside any window wider than
+/// about 20 % of its speed.
+const MAX_LN_SPEED_STEP: f64 = 0.1;
+
 /// Critical speed from the eigenvalues of any speed-dependent system on `[lower, upper]`
-/// (file units), scanned in `ln V` as [`crate::stability::critical_speed_from_eigenvalues`].
+/// (file units), scanned in `ln V` as [`crate::stability::critical_speed_from_eigenvalues`], on an
+/// initial grid no coarser than [`MAX_LN_SPEED_STEP`].
 pub fn critical_speed_from_eigenvalues(
     system: &impl SpeedDependentSystem,
     lower: f64,
@@ -263,7 +274,13 @@ pub fn critical_speed_from_eigenvalues(
         return Err(ModelError::Form(format!("speed interval [{lower}, {upper}] must be positive and increasing")));
     }
     let family = |u: f64| Ok(system.state_matrix(u.exp()));
-    let options = numeric::ScanOptions { parameter_rtol: 1e-15, ..numeric::ScanOptions::default() };
+    let defaults = numeric::ScanOptions::default();
+    let intervals = ((upper / lower).ln() / MAX_LN_SPEED_STEP).ceil() as usize;
+    let options = numeric::ScanOptions {
+        parameter_rtol: 1e-15,
+        initial_intervals: intervals.max(defaults.initial_intervals),
+        ..defaults
+    };
     let scan = numeric::scan_stability(family, lower.ln(), upper.ln(), &options)
         .map_err(|e| ModelError::Form(format!("eigenvalue scan: {e}")))?;
     Ok(scan.critical().cloned().map(|mut c| {

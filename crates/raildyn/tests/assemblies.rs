@@ -297,30 +297,48 @@ fn random_vehicle(kind: VehicleKind, rng: &mut Seeded) -> Vehicle {
 
 /// Exact-in-speed Hurwitz and the eigenvalue scan give the same critical speed (or both none)
 /// on `count` seeded random vehicles of `kind`.
+/// Every disagreement is collected and reported (not only the first), with the largest relative
+/// difference among those that agree, printed for the record (`--nocapture`).
 fn agree_on_random_vehicles(kind: VehicleKind, count: usize, seed: u64) {
     let symbolic = SymbolicSystem::derive(kind).unwrap();
     let mut rng = Seeded(seed);
     let mut with_critical = 0;
+    let mut worst: f64 = 0.0;
+    let mut failures = Vec::new();
     for i in 0..count {
         let vehicle = random_vehicle(kind, &mut rng);
         let system = symbolic.evaluate(&vehicle).unwrap();
-        let eigen = critical_speed_from_eigenvalues(&system, LOWER, UPPER).unwrap();
+        let eigen = match critical_speed_from_eigenvalues(&system, LOWER, UPPER) {
+            Ok(eigen) => eigen,
+            Err(e) => {
+                failures.push(format!("#{i}: the eigenvalue scan fails: {e}"));
+                continue;
+            }
+        };
         let exact = exact_stability_with(&symbolic, &vehicle).unwrap();
         let exact = exact.critical_above(LOWER).filter(|c| c.speed <= UPPER);
         match (eigen, exact) {
             (None, None) => {}
             (Some(e), Some(x)) => {
                 with_critical += 1;
-                assert!(
-                    relative(e.parameter, x.speed) < 1e-9,
-                    "{kind} #{i}: eigenvalues {} vs exact {}",
-                    e.parameter,
-                    x.speed
-                );
+                let difference = relative(e.parameter, x.speed);
+                if difference < 1e-9 {
+                    worst = worst.max(difference);
+                } else {
+                    failures.push(format!("#{i}: eigenvalues {} vs exact {}", e.parameter, x.speed));
+                }
             }
-            (e, x) => panic!("{kind} #{i}: eigenvalues {:?} vs exact {:?}", e.map(|c| c.parameter), x.map(|c| c.speed)),
+            (e, x) => failures.push(format!(
+                "#{i}: eigenvalues {:?} vs exact {:?}",
+                e.map(|c| c.parameter),
+                x.map(|c| c.speed)
+            )),
         }
     }
+    println!(
+        "{kind}: {count} vehicles, {with_critical} with a critical speed in range, largest relative difference {worst:e}"
+    );
+    assert!(failures.is_empty(), "{kind}: {} disagreements:\n{}", failures.len(), failures.join("\n"));
     assert!(with_critical * 2 >= count, "{kind}: only {with_critical} of {count} hunt in range");
 }
 
