@@ -73,17 +73,14 @@ fn si_and_imperial_files_give_the_same_analysis() {
     assert!(((x - y) / y).abs() < 1e-9, "{x} m/s vs {y} m/s");
     // The wavelength of each file against Klingel's formula 2π√(r₀l/λ), λ = Rδ₀/(R − R′), evaluated in
     // that file's own units (not one analysis converted into the other).
+    let wavelength = |x: &analysis::Analysis| x.kinematic_wavelength.expect("the paper's models have one");
     for (spec, analysed) in [(&imperial, &a), (&si, &b)] {
         let r = spec.tread_radius().finite().expect("profiled");
         let lambda = r * spec.contact_angle() / (r - spec.rail_head_radius());
         let klingel = std::f64::consts::TAU * (spec.rolling_radius() * spec.contact_half_distance() / lambda).sqrt();
-        assert!(
-            ((analysed.kinematic_wavelength - klingel) / klingel).abs() < 1e-12,
-            "{} vs {klingel}",
-            analysed.kinematic_wavelength
-        );
+        assert!(((wavelength(analysed) - klingel) / klingel).abs() < 1e-12, "{} vs {klingel}", wavelength(analysed));
     }
-    assert!(((a.kinematic_wavelength * ft - b.kinematic_wavelength) / b.kinematic_wavelength).abs() < 1e-6);
+    assert!(((wavelength(&a) * ft - wavelength(&b)) / wavelength(&b)).abs() < 1e-6);
     // Sensitivities are dimensionless: the same in both systems, and derived = finite differences.
     for (k, s) in &a.sensitivities {
         assert!((s - b.sensitivities[k]).abs() < 1e-7, "{k}: {s} vs {}", b.sensitivities[k]);

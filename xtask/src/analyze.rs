@@ -7,7 +7,8 @@
 //! which value is trusted and why).
 
 use crate::output;
-use analysis::{Analysis, Analyzer, Options};
+use analysis::{Analysis, Analyzer, AssemblyAnalyzer, Options};
+use raildyn::nested::{AssemblySpec, Vehicle};
 use raildyn::vehicle::VehicleSpec;
 use rayon::prelude::*;
 use sigfig::sig;
@@ -34,7 +35,8 @@ pub struct AnalyzeArgs {
     /// Write the results as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
-    /// Repeat over one parameter: KEY=START:STOP:N (KEY a vehicle-file key).
+    /// Repeat over one parameter: KEY=START:STOP:N (KEY a vehicle-file key; `table.key` in a nested file,
+    /// e.g. primary.k_lateral).
     #[arg(long, value_name = "PARAM=START:STOP:N")]
     sweep: Option<String>,
     /// Highest speed searched by the eigenvalue scan, in the file's speed unit.
@@ -77,7 +79,8 @@ fn parse_sweep(text: &str) -> Result<Sweep, String> {
     if n > MAX_SWEEP_POINTS {
         return Err(format!("--sweep: N = {n} is too large (at most {MAX_SWEEP_POINTS} points)"));
     }
-    if raildyn::vehicle::VehicleKey::from_name(key.trim()).is_none() {
+    // A nested `table.key` is checked against the vehicle's kind once the file is read.
+    if raildyn::vehicle::VehicleKey::from_name(key.trim()).is_none() && !key.contains('.') {
         return Err(format!("--sweep: `{key}` is not a vehicle-file key"));
     }
     // A convex combination of the ends: finite wherever the ends are (stop − start may overflow).
@@ -147,19 +150,23 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     if let Some(path) = &json {
         output::refuse_overwriting_inputs(path, "--json", &[&file])?;
     }
-    let spec = match raildyn::nested::Vehicle::from_file(&file).map_err(|e| e.to_string())? {
-        raildyn::nested::Vehicle::Paper(spec) => spec,
-        assembly @ raildyn::nested::Vehicle::Assembly(_) => {
-            if sweep.is_some() {
-                return Err(format!(
-                    "--sweep is not available yet for model `{}` (only for `wheelset` and `bogie`)",
-                    assembly.kind().name()
-                ));
-            }
-            return analyze_assembly(&file, &assembly, &dir, named_by, json.as_deref(), max_speed, min_damping)
+    let spec = match Vehicle::from_file(&file).map_err(|e| e.to_string())? {
+        Vehicle::Paper(spec) => spec,
+        assembly @ Vehicle::Assembly(_) => {
+            let run = AssemblyRun { file: &file, dir: &dir, named_by, json: json.as_deref(), sweep: sweep.as_ref() };
+            return analyze_assembly(&run, &assembly, max_speed, min_damping)
                 .map(|d| d.filter(|_| !allow_disagreement));
         }
     };
+    if let Some(sw) = &sweep
+        && sw.key.contains('.')
+    {
+        return Err(format!(
+            "--sweep: `{}` is not a key of a `{}` file, whose keys are flat (e.g. k_lateral)",
+            sw.key,
+            spec.model().name()
+        ));
+    }
     let analyzer = Analyzer::new(spec.model())?;
     let options = Options { speed_limit: max_speed, sensitivities: true, modes: true, min_damping };
     let a = analyzer.analyze(&spec, &options)?;
@@ -173,7 +180,15 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
         files.push((name.into(), svg));
     }
     if let Some(sw) = &sweep {
-        files.extend(run_sweep(&analyzer, &spec, sw, max_speed, min_damping, speed)?);
+        let base: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("{e}"))?;
+        let quick = Options { sensitivities: false, modes: false, ..options };
+        files.extend(run_sweep(sw, speed, |x, label| {
+            let mut t = base.clone();
+            t.insert(sw.key.clone(), toml::Value::Float(x));
+            VehicleSpec::from_toml_str(&t.to_string(), label)
+                .map_err(|e| e.to_string())
+                .and_then(|varied| analyzer.analyze(&varied, &quick))
+        })?);
     }
     output::write_folder(&dir, &files, "cargo xtask analyze", named_by)?;
     if let Some(path) = &json {
@@ -190,18 +205,83 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     }
 }
 
+/// Where an assembly analysis writes, and what it sweeps.
+struct AssemblyRun<'a> {
+    file: &'a Path,
+    dir: &'a Path,
+    named_by: Option<&'a str>,
+    json: Option<&'a Path>,
+    sweep: Option<&'a Sweep>,
+}
+
+/// `--sweep KEY` for an assembled vehicle: KEY must be one of its `table.key`s.
+fn check_assembly_key(spec: &AssemblySpec, key: &str) -> Result<(), String> {
+    let keys: Vec<String> = spec.keyed_values().into_iter().map(|(k, _, _)| k).collect();
+    if keys.iter().any(|k| k == key) {
+        return Ok(());
+    }
+    let last = key.rsplit('.').next().unwrap_or(key);
+    let similar: Vec<String> =
+        keys.iter().filter(|k| k.rsplit('.').next() == Some(last)).map(|k| format!("`{k}`")).collect();
+    let hint = if similar.is_empty() {
+        format!("its keys are written table.key, e.g. `{}`", keys.first().map_or("primary.k_lateral", |k| k.as_str()))
+    } else {
+        format!("did you mean {}?", similar.join(" or "))
+    };
+    Err(format!("--sweep: `{key}` is not a key of a `{}` file; {hint}", spec.kind()))
+}
+
+/// The same vehicle with `table.key` set to `x` (validated as a file would be).
+fn varied_assembly(spec: &AssemblySpec, key: &str, x: f64, label: &str) -> Result<Vehicle, String> {
+    let mut t: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("{e}"))?;
+    let (table, name) = key.split_once('.').ok_or_else(|| format!("`{key}` is not a table.key"))?;
+    t.get_mut(table)
+        .and_then(|v| v.as_table_mut())
+        .ok_or_else(|| format!("the vehicle has no [{table}] table"))?
+        .insert(name.into(), toml::Value::Float(x));
+    Vehicle::from_toml_str(&t.to_string(), label).map_err(|e| e.to_string())
+}
+
 /// `analyze` for an assembled vehicle (flexible bogie, two-axle vehicle, bogie vehicle).
 fn analyze_assembly(
-    file: &Path,
-    vehicle: &raildyn::nested::Vehicle,
-    dir: &Path,
-    named_by: Option<&str>,
-    json: Option<&Path>,
+    run: &AssemblyRun,
+    vehicle: &Vehicle,
     max_speed: Option<f64>,
     min_damping: f64,
 ) -> Result<Option<String>, String> {
-    let a = analysis::analyze_assembly(vehicle, max_speed, min_damping)?;
+    let Vehicle::Assembly(spec) = vehicle else { return Err("not an assembled vehicle".into()) };
+    if let Some(sw) = run.sweep {
+        check_assembly_key(spec, &sw.key)?;
+    }
+    let analyzer = AssemblyAnalyzer::new(vehicle.kind())?;
+    let options = Options { speed_limit: max_speed, sensitivities: true, modes: true, min_damping };
+    let a = analyzer.analyze(vehicle, &options)?;
     let speed = if a.units == "si" { "m/s" } else { "ft/s" };
+    print_assembly_summary(run.file, &a, speed);
+    let mut files =
+        vec![(PathBuf::from("report.md"), analysis::assembly_report(&run.file.display().to_string(), &a, speed))];
+    for (name, svg) in analyzer.figures(vehicle, &a)? {
+        files.push((name.into(), svg));
+    }
+    if let Some(sw) = run.sweep {
+        let quick = Options { sensitivities: false, modes: false, ..options };
+        files.extend(run_sweep(sw, speed, |x, label| {
+            varied_assembly(spec, &sw.key, x, label).and_then(|varied| analyzer.analyze(&varied, &quick))
+        })?);
+    }
+    output::write_folder(run.dir, &files, "cargo xtask analyze", run.named_by)?;
+    if let Some(path) = run.json {
+        let j = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
+        output::write_file(path, &(j + "\n"))?;
+    }
+    if let Some(sw) = run.sweep {
+        println!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), run.dir.display());
+    }
+    println!("  report: {}", run.dir.join("report.md").display());
+    Ok(a.disagreement.clone())
+}
+
+fn print_assembly_summary(file: &Path, a: &Analysis, speed: &str) {
     let show = |x: Option<f64>, d: usize, u: &str| x.map_or("none".to_owned(), |v| format!("{} {u}", sig(v, d)));
     println!("{} ({}, {} units)", file.display(), a.model, a.units);
     for line in a.wheel_rail_inputs.summary(sig) {
@@ -228,18 +308,15 @@ fn analyze_assembly(
         if a.below_threshold_from_start { "already at the lowest speed analysed," } else { "from" },
         show(a.min_damping_speed, 6, speed)
     );
-    println!("  closed form (eq. 14/42)                  not applicable ({})", a.closed_form);
+    if let Some(why) = &a.closed_form {
+        println!("  closed form (eq. 14/42)                  not applicable ({why})");
+    }
     if let Some(e) = &a.explanation {
         println!("  {e}");
     }
-    let files = vec![(PathBuf::from("report.md"), analysis::assembly_report(&file.display().to_string(), &a, speed))];
-    output::write_folder(dir, &files, "cargo xtask analyze", named_by)?;
-    if let Some(path) = json {
-        let j = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
-        output::write_file(path, &(j + "\n"))?;
+    if let Some((k, s)) = a.sensitivities.iter().max_by(|x, y| x.1.abs().total_cmp(&y.1.abs())) {
+        println!("  most sensitive parameter                 {k} (S = {}, dimensionless)", sig(*s, 4));
     }
-    println!("  report: {}", dir.join("report.md").display());
-    Ok(a.disagreement.clone())
 }
 
 fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
@@ -271,8 +348,8 @@ fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
             String::new()
         }
     );
-    println!("  kinematic wavelength          {} {length}", sig(a.kinematic_wavelength, 5));
-    println!("  maximum damping ratio (V → 0) {} (dimensionless)", sig(a.max_damping_factor, 4));
+    println!("  kinematic wavelength          {} {length}", show(a.kinematic_wavelength, 5));
+    println!("  maximum damping ratio (V → 0) {} (dimensionless)", show(a.max_damping_factor, 4));
     if let (Some(z), Some(v), Some(m)) = (a.minimum_damping_ratio, a.minimum_damping_speed, a.minimum_damping_mode) {
         println!("  least damping ratio           {} (mode {m}, at {} {speed})", sig(z, 4), sig(v, 6));
     }
@@ -296,18 +373,14 @@ fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
     }
 }
 
-/// The sweep's table and plot, every point analysed in parallel (all cores), rows in sweep order; a
-/// progress bar on a terminal once the sweep has run for a second.
+/// The sweep's table and plot, every point analysed in parallel (all cores) by `point(value, label)`,
+/// rows in sweep order; a progress bar on a terminal once the sweep has run for a second. The
+/// closed-form column and curve appear where the model has the closed form.
 fn run_sweep(
-    analyzer: &Analyzer,
-    spec: &VehicleSpec,
     sw: &Sweep,
-    max_speed: Option<f64>,
-    min_damping: f64,
     speed_unit: &str,
+    point: impl Fn(f64, &str) -> Result<Analysis, String> + Sync,
 ) -> Result<Vec<(PathBuf, String)>, String> {
-    let base: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("{e}"))?;
-    let options = Options { speed_limit: max_speed, sensitivities: false, modes: false, min_damping };
     let bar = indicatif::ProgressBar::hidden();
     bar.set_length(sw.values.len() as u64);
     let shown = AtomicBool::new(false);
@@ -319,11 +392,7 @@ fn run_sweep(
         .par_iter()
         .enumerate()
         .map(|(i, x)| {
-            let mut t = base.clone();
-            t.insert(sw.key.clone(), toml::Value::Float(*x));
-            let r = VehicleSpec::from_toml_str(&t.to_string(), &format!("{}={}", sw.key, short(*x)))
-                .map_err(|e| e.to_string())
-                .and_then(|varied| analyzer.analyze(&varied, &options))
+            let r = point(*x, &format!("{}={}", sw.key, short(*x)))
                 .map_err(|e| format!("sweep point {} of {n}: {e}", i + 1));
             if on_terminal && started.elapsed() > Duration::from_secs(1) && !shown.swap(true, Ordering::Relaxed) {
                 bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
@@ -333,32 +402,42 @@ fn run_sweep(
         })
         .collect();
     bar.finish_and_clear();
+    let results: Vec<Analysis> = results.into_iter().collect::<Result<_, _>>()?;
+    let closed_form = results.iter().any(|r| r.closed_form.is_none());
     let show = |x: Option<f64>, d: usize| x.map_or("none".to_owned(), |v| sig(v, d));
-    let mut table = format!(
-        "| {} | critical speed ({speed_unit}) | closed form ({speed_unit}) | methods agree |\n|---|---|---|---|\n",
-        sw.key
-    );
-    let mut rows = Vec::with_capacity(n);
-    for (x, r) in sw.values.iter().zip(results) {
-        let r = r?;
-        table.push_str(&format!(
-            "| {} | {} | {} | {} |\n",
-            sig(*x, 6),
-            show(r.trusted_critical_speed, 7),
-            show(r.approx_critical_speed, 7),
-            if r.methods_agree { "yes" } else { "no" }
-        ));
-        rows.push((*x, r.trusted_critical_speed, r.approx_critical_speed));
+    let mut table = if closed_form {
+        format!(
+            "| {} | critical speed ({speed_unit}) | closed form ({speed_unit}) | methods agree |\n|---|---|---|---|\n",
+            sw.key
+        )
+    } else {
+        format!("| {} | critical speed, exact in speed ({speed_unit}) | methods agree |\n|---|---|---|\n", sw.key)
+    };
+    for (x, r) in sw.values.iter().zip(&results) {
+        let agree = if r.methods_agree { "yes" } else { "no" };
+        if closed_form {
+            table.push_str(&format!(
+                "| {} | {} | {} | {agree} |\n",
+                sig(*x, 6),
+                show(r.trusted_critical_speed, 7),
+                show(r.approx_critical_speed, 7)
+            ));
+        } else {
+            table.push_str(&format!("| {} | {} | {agree} |\n", sig(*x, 6), show(r.trusted_critical_speed, 10)));
+        }
     }
-    let exact: Vec<(f64, f64)> = rows.iter().map(|(x, v, _)| v.map_or(charts::Series::BREAK, |v| (*x, v))).collect();
-    let approx: Vec<(f64, f64)> = rows.iter().map(|(x, _, v)| v.map_or(charts::Series::BREAK, |v| (*x, v))).collect();
-    let chart = charts::Chart::new(
+    let curve = |f: &dyn Fn(&Analysis) -> Option<f64>| -> Vec<(f64, f64)> {
+        sw.values.iter().zip(&results).map(|(x, r)| f(r).map_or(charts::Series::BREAK, |v| (*x, v))).collect()
+    };
+    let mut chart = charts::Chart::new(
         format!("Critical speed against {}", sw.key),
         sw.key.clone(),
         format!("critical speed ({speed_unit})"),
     )
-    .with_series(charts::Series::line("exact (Hurwitz)", exact))
-    .with_series(charts::Series::line("closed form (eq. 14/42)", approx));
+    .with_series(charts::Series::line("exact (Hurwitz)", curve(&|r| r.trusted_critical_speed)));
+    if closed_form {
+        chart = chart.with_series(charts::Series::line("closed form (eq. 14/42)", curve(&|r| r.approx_critical_speed)));
+    }
     let svg = charts::render_svg(&chart).map_err(|e| e.to_string())?;
     Ok(vec![(format!("sweep-{}.md", sw.key).into(), table), (format!("sweep-{}.svg", sw.key).into(), svg)])
 }

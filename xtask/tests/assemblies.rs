@@ -56,24 +56,67 @@ fn every_assembled_example_is_analysed_and_its_two_methods_agree() {
     }
 }
 
-#[test]
-fn a_sweep_of_an_assembly_is_refused_by_name() {
-    let json = std::env::temp_dir().join(format!("railstab-sweep-{}.json", std::process::id()));
+fn xtask(args: &[&str]) -> std::process::Output {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root");
-    let run = Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args([
-            "analyze",
-            "vehicles/freight-wagon.toml",
-            "--sweep",
-            "k_lateral=1:2:3",
-            "--json",
-            &json.display().to_string(),
-        ])
-        .current_dir(root)
-        .output()
-        .expect("xtask runs");
+    Command::new(env!("CARGO_BIN_EXE_xtask")).args(args).current_dir(root).output().expect("xtask runs")
+}
+
+#[test]
+fn an_assembly_is_swept_over_a_nested_key_and_writes_its_figures() {
+    let out = std::env::temp_dir().join(format!("railstab-assembly-sweep-{}", std::process::id()));
+    let run = xtask(&[
+        "analyze",
+        "vehicles/freight-wagon.toml",
+        "--sweep",
+        "primary.k_lateral=5e5:1.5e6:3",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", String::from_utf8_lossy(&run.stderr));
+    let table = std::fs::read_to_string(out.join("sweep-primary.k_lateral.md")).expect("sweep table");
+    // A header, a rule and one row per point, each with a critical speed and the methods' agreement.
+    let rows: Vec<&str> = table.lines().skip(2).collect();
+    assert_eq!(rows.len(), 3, "{table}");
+    assert!(rows.iter().all(|r| r.ends_with("| yes |")), "{table}");
+    assert!(!table.contains("closed form"), "no closed-form column for an assembly: {table}");
+    // The middle point is the file's own value (1e6): the same critical speed as the plain analysis.
+    let json = out.join("plain.json");
+    let plain = xtask(&[
+        "analyze",
+        "vehicles/freight-wagon.toml",
+        "--json",
+        &json.display().to_string(),
+        "--out",
+        &out.join("plain").display().to_string(),
+    ]);
+    assert_eq!(plain.status.code(), Some(0));
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("json");
+    let vc = j["critical_speed"].as_f64().expect("critical speed");
+    let middle: f64 = rows[1].split('|').nth(2).expect("speed cell").trim().parse().expect("a number");
+    assert!(((middle - vc) / vc).abs() < 1e-9, "{middle} vs {vc}");
+    for name in ["sweep-primary.k_lateral.svg", "mode-frequencies.svg", "mode-damping.svg", "real-parts.svg"] {
+        assert!(out.join(name).exists(), "{name}");
+    }
+    assert!(j["sensitivities"]["primary.k_lateral"].as_f64().is_some(), "{j}");
+}
+
+#[test]
+fn a_flat_key_swept_on_an_assembly_is_refused_with_the_nested_keys_it_may_mean() {
+    let json = std::env::temp_dir().join(format!("railstab-sweep-{}.json", std::process::id()));
+    let run = xtask(&[
+        "analyze",
+        "vehicles/flexible-bogie.toml",
+        "--sweep",
+        "k_lateral=1:2:3",
+        "--json",
+        &json.display().to_string(),
+    ]);
     assert_eq!(run.status.code(), Some(1));
     let err = String::from_utf8_lossy(&run.stderr);
-    assert!(err.contains("--sweep") && err.contains("two_axle_vehicle"), "{err}");
+    assert!(err.contains("primary.k_lateral") && err.contains("secondary.k_lateral"), "{err}");
+    assert!(err.contains("flexible_bogie"), "{err}");
     assert!(!json.exists());
+    let run = xtask(&["analyze", "vehicles/wickens-bogie.toml", "--sweep", "primary.k_lateral=1:2:3"]);
+    assert_eq!(run.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("flat"), "{}", String::from_utf8_lossy(&run.stderr));
 }

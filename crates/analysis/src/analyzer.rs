@@ -1,5 +1,7 @@
 //! The prepared symbolic side ([`Analyzer`]) and the numeric analysis of one vehicle ([`Analysis`]).
 
+use crate::modes::{self, ModalResults, modal_results};
+use crate::results::{Analysis, Options, agree};
 use algebra::{Poly, RatFunc, Rational, Var};
 use numeric::{Complex64, SpeedDependentSystem};
 use raildyn::Model;
@@ -9,7 +11,6 @@ use raildyn::modal_system::ModalModel;
 use raildyn::model::names;
 use raildyn::stability::{critical_point, undamped};
 use raildyn::vehicle::{ModelKind, VehicleKey, VehicleSpec};
-use serde::Serialize;
 use sigfig::sig;
 use std::collections::BTreeMap;
 use std::f64::consts::TAU;
@@ -40,33 +41,8 @@ const PARAMETERS: &[(&str, VehicleKey)] = &[
 /// Sensitivities by file key.
 type Sensitivities = BTreeMap<String, f64>;
 
-/// The default damping-ratio threshold of `--min-damping` (5 %).
-pub const DEFAULT_MIN_DAMPING: f64 = 0.05;
-
-/// Relative difference above which the Hurwitz and eigenvalue critical speeds are said to disagree.
-const AGREEMENT: f64 = 1e-6;
-
 /// Number of speeds of the modal sweep.
 const MODAL_SPEEDS: usize = 120;
-
-/// What an analysis computes.
-#[derive(Clone, Copy, Debug)]
-pub struct Options {
-    /// Highest speed searched (file units); default three times the critical speed.
-    pub speed_limit: Option<f64>,
-    /// Compute the sensitivities (the slow part).
-    pub sensitivities: bool,
-    /// Compute the modes against speed.
-    pub modes: bool,
-    /// Damping-ratio threshold whose crossing speed is reported.
-    pub min_damping: f64,
-}
-
-impl Default for Options {
-    fn default() -> Options {
-        Options { speed_limit: None, sensitivities: true, modes: true, min_damping: DEFAULT_MIN_DAMPING }
-    }
-}
 
 /// The vehicle-file keys a group is made of, for messages.
 fn file_keys(g: &raildyn::Group) -> String {
@@ -127,136 +103,6 @@ pub struct Analyzer {
     low_speed_damping_sq: RatFunc,
     /// Kinematic frequency squared (large-creep limit), at `v = 1`.
     kinematic_nu_sq: RatFunc,
-}
-
-/// One mode's frequency and damping ratio against speed.
-#[derive(Clone, Debug, Serialize)]
-pub struct ModeTrack {
-    /// Mode number (1-based) in the report and JSON.
-    pub mode: usize,
-    /// Frequency (Hz) at each speed of [`Analysis::modal_speeds`].
-    pub frequency_hz: Vec<f64>,
-    /// Damping ratio `−Re λ/|λ|` at each speed (`null` for a zero root).
-    pub damping_ratio: Vec<Option<f64>>,
-}
-
-/// The critical mode at the critical speed.
-#[derive(Clone, Debug, Serialize)]
-pub struct CriticalMode {
-    /// A name: the body with the largest share and the kind of motion.
-    pub name: String,
-    /// Share of each body (sum 1), from the displacement part of the eigenvector.
-    pub shares: BTreeMap<String, f64>,
-}
-
-/// The results of an analysis, in the vehicle file's units.
-#[derive(Clone, Debug, Serialize)]
-pub struct Analysis {
-    /// `wheelset` or `bogie`.
-    pub model: String,
-    /// `imperial` or `si`.
-    pub units: String,
-    /// Exact linear critical speed from the Hurwitz condition, or `None` if stable at all speeds
-    /// (or above the speed limit).
-    pub critical_speed: Option<f64>,
-    /// The same from the eigenvalues, or `None` if no crossing below the speed limit.
-    pub critical_speed_eigen: Option<f64>,
-    /// True when the two critical speeds agree (relative difference ≤ 1e-6, or both absent).
-    pub methods_agree: bool,
-    /// Which critical speed is trusted: `"both"`, `"hurwitz"`, `"eigenvalues"` or `None` (neither).
-    pub trusted_method: Option<String>,
-    /// The trusted critical speed.
-    pub trusted_critical_speed: Option<f64>,
-    /// Why, when the methods disagree.
-    pub disagreement: Option<String>,
-    /// Critical frequency in Hz.
-    pub critical_frequency_hz: Option<f64>,
-    /// |yaw| / |lateral displacement| in the critical mode (rad per length unit).
-    pub yaw_per_lateral: Option<f64>,
-    /// Phase of yaw behind lateral displacement, θ of eq. (18), degrees.
-    pub phase_deg: Option<f64>,
-    /// Kinematic (Klingel) wavelength, length unit.
-    pub kinematic_wavelength: f64,
-    /// Kinematic frequency per unit speed, Hz per (length unit/s).
-    pub kinematic_frequency_per_speed: f64,
-    /// The paper's approximate critical speed (eq. 14 or 42: large creep, no suspension damping), length unit/s.
-    pub approx_critical_speed: Option<f64>,
-    /// Relative error `(approx − exact)/exact` of the approximation against this vehicle's exact critical speed.
-    pub approx_relative_error: Option<f64>,
-    /// The same against the exact critical speed of this vehicle without suspension damping (the model
-    /// the closed form approximates); equal to `approx_relative_error` for an undamped vehicle.
-    pub approx_relative_error_undamped: Option<f64>,
-    /// True when the vehicle has suspension damping, which the closed form ignores.
-    pub damped: bool,
-    /// Damping ratio of the kinematic mode as V → 0, of this vehicle (with its damping).
-    pub max_damping_factor: f64,
-    /// True when no speed makes the linear system unstable.
-    pub stable_at_all_speeds: bool,
-    /// Why, when stable at all speeds; or why a number is missing.
-    pub explanation: Option<String>,
-    /// `(p/V_c) ∂V_c/∂p` per file key the model uses, from the derived expressions (0 where the terms
-    /// cancel to rounding level).
-    pub sensitivities: BTreeMap<String, f64>,
-    /// The same by central finite differences.
-    pub sensitivities_fd: BTreeMap<String, f64>,
-    /// The speed limit searched by the eigenvalue scan, length unit/s.
-    pub speed_limit: f64,
-    /// Speeds of the modal sweep (length unit/s).
-    pub modal_speeds: Vec<f64>,
-    /// Every mode (conjugate pairs once) against speed.
-    pub modes: Vec<ModeTrack>,
-    /// Least damping ratio over the modal speeds.
-    pub minimum_damping_ratio: Option<f64>,
-    /// Where it is found (length unit/s).
-    pub minimum_damping_speed: Option<f64>,
-    /// Which mode holds it.
-    pub minimum_damping_mode: Option<usize>,
-    /// The damping-ratio threshold (`--min-damping`).
-    pub min_damping_threshold: f64,
-    /// Lowest speed at which some mode's damping ratio falls below the threshold (`None`: not in the
-    /// modal speed range).
-    pub min_damping_speed: Option<f64>,
-    /// The mode that falls below it.
-    pub min_damping_mode: Option<usize>,
-    /// The critical mode's name and shares per body.
-    pub critical_mode: Option<CriticalMode>,
-    /// Where f, f′ and λ came from (given, or computed from the contact; see `raildyn::wheel_rail`).
-    pub wheel_rail_inputs: raildyn::WheelRailSources,
-}
-
-impl Analysis {
-    /// The first number that is not finite, by name (none may reach a report).
-    fn non_finite(&self) -> Option<String> {
-        let opt = [
-            ("critical_speed", self.critical_speed),
-            ("critical_speed_eigen", self.critical_speed_eigen),
-            ("critical_frequency_hz", self.critical_frequency_hz),
-            ("yaw_per_lateral", self.yaw_per_lateral),
-            ("phase_deg", self.phase_deg),
-            ("approx_critical_speed", self.approx_critical_speed),
-            ("approx_relative_error", self.approx_relative_error),
-            ("approx_relative_error_undamped", self.approx_relative_error_undamped),
-            ("minimum_damping_ratio", self.minimum_damping_ratio),
-            ("min_damping_speed", self.min_damping_speed),
-            ("kinematic_wavelength", Some(self.kinematic_wavelength)),
-            ("max_damping_factor", Some(self.max_damping_factor)),
-        ];
-        if let Some((name, _)) = opt.iter().find(|(_, x)| x.is_some_and(|x| !x.is_finite())) {
-            return Some((*name).to_owned());
-        }
-        for (k, x) in self.sensitivities.iter().chain(&self.sensitivities_fd) {
-            if !x.is_finite() {
-                return Some(format!("sensitivity to {k}"));
-            }
-        }
-        for m in &self.modes {
-            if m.frequency_hz.iter().any(|x| !x.is_finite()) || m.damping_ratio.iter().flatten().any(|x| !x.is_finite())
-            {
-                return Some(format!("mode {}", m.mode));
-            }
-        }
-        None
-    }
 }
 
 fn scalar(e: &RatFunc, b: &Bindings, extra: &[(&str, f64)]) -> Result<f64, String> {
@@ -327,29 +173,6 @@ fn balanced_real_roots(c: &[f64]) -> Result<Vec<f64>, String> {
         roots.push(w);
     }
     Ok(roots)
-}
-
-/// Mode numbers for the branches of a modal sweep: a branch that mirrors another (complex conjugate at
-/// every speed) shares its number; `None` in the result marks the mirror that is not listed.
-pub(crate) fn mode_numbers(branches: &[Vec<numeric::ModalPoint>]) -> Vec<(usize, bool)> {
-    let mut out: Vec<(usize, bool)> = Vec::with_capacity(branches.len());
-    let mut next = 1;
-    for (b, branch) in branches.iter().enumerate() {
-        let mirror_of = (0..b).find(|&c| {
-            branches[c].iter().zip(branch).all(|(x, y)| {
-                (x.eigenvalue - y.eigenvalue.conj()).norm() <= 1e-9 * (1.0 + x.eigenvalue.norm())
-                    && x.eigenvalue.im.abs() > 0.0
-            })
-        });
-        match mirror_of {
-            Some(c) => out.push((out[c].0, false)),
-            None => {
-                out.push((next, true));
-                next += 1;
-            }
-        }
-    }
-    out
 }
 
 impl Analyzer {
@@ -544,12 +367,7 @@ impl Analyzer {
 
     /// Analyses one vehicle.
     pub fn analyze(&self, spec: &VehicleSpec, options: &Options) -> Result<Analysis, String> {
-        if !(options.min_damping.is_finite() && options.min_damping > -1.0 && options.min_damping < 1.0) {
-            return Err(format!(
-                "the damping-ratio threshold must lie between -1 and 1, found {}",
-                sig(options.min_damping, 4)
-            ));
-        }
+        options.checked()?;
         let b = self.checked_groups(spec)?;
         // Failures past this point come from extreme, ill-conditioned values: say which.
         // (A message that already names the out-of-range inputs needs no hint about the groups.)
@@ -594,9 +412,7 @@ impl Analyzer {
         let within = |v: f64| v <= limit * (1.0 + 1e-9);
         let (methods_agree, trusted_method, trusted_critical_speed, disagreement) =
             match (hurwitz_speed.filter(|h| within(*h)), critical_speed_eigen) {
-                (Some(h), Some(e)) if ((h - e) / h).abs() <= AGREEMENT => {
-                    (true, Some("both".to_owned()), Some(h), None)
-                }
+                (Some(h), Some(e)) if agree(h, e) => (true, Some("both".to_owned()), Some(h), None),
                 (None, None) => (true, Some("both".to_owned()), None, None),
                 (h, e) => {
                     let describe = |x: Option<f64>| x.map_or("none".to_owned(), |v| sig(v, 8));
@@ -604,8 +420,17 @@ impl Analyzer {
                     let confirmed_e = e.is_some_and(|v| self.confirmed_crossing(&b, v));
                     let (method, speed) = match (confirmed_h, confirmed_e) {
                         (true, true) => {
+                            // Both pass the exact test at ±1e-6: the exact stability at their midpoint says
+                            // on which side of it the crossing lies, hence which is nearer.
                             let (h, e) = (h.unwrap_or(f64::INFINITY), e.unwrap_or(f64::INFINITY));
-                            if h <= e { (Some("hurwitz"), Some(h)) } else { (Some("eigenvalues"), Some(e)) }
+                            let (lower, higher) = if h <= e {
+                                (("hurwitz", h), ("eigenvalues", e))
+                            } else {
+                                (("eigenvalues", e), ("hurwitz", h))
+                            };
+                            let mid = 0.5 * (h + e);
+                            let pick = if self.exactly_stable(&b, v0 / mid) == Some(true) { higher } else { lower };
+                            (Some(pick.0), Some(pick.1))
                         }
                         (true, false) => (Some("hurwitz"), h),
                         (false, true) => (Some("eigenvalues"), e),
@@ -690,13 +515,17 @@ impl Analyzer {
         // Modes against speed, up to three times the critical speed (or the speed limit if lower).
         let top = trusted_critical_speed.map_or(limit, |vc| limit.min(3.0 * vc));
         let mut modal = ModalResults::default();
+        let mut critical_mode = None;
         if options.modes {
-            modal = self.modes(
-                &b,
-                top,
-                options.min_damping,
-                crossing.as_ref().map(|c| (c.parameter * v0, c.frequency * v0 / l)),
-            )?;
+            let system = ModalModel::new(&self.model, b.clone()).map_err(|e| e.to_string())?;
+            modal = modal_results(&system, top, MODAL_SPEEDS, options.min_damping)?;
+            if let Some(c) = &crossing {
+                let coordinates: Vec<String> = (0..system.coordinate_count()).map(|i| system.coordinate(i).0).collect();
+                let (vc, omega) = (c.parameter * v0, c.frequency * v0 / l);
+                critical_mode = Some(modes::critical_mode(&system, vc, Complex64::new(0.0, omega), |main| {
+                    format!("{main} hunting ({} coupled)", coordinates.join(", "))
+                })?);
+            }
         }
 
         // A critical speed above the speed limit asked for is not reported (the analysis did not reach it).
@@ -705,6 +534,7 @@ impl Analyzer {
             model: spec.model().name().to_owned(),
             units: spec.units().name().to_owned(),
             critical_speed,
+            critical_speed_bracket: None,
             critical_speed_eigen,
             methods_agree,
             trusted_method,
@@ -713,13 +543,14 @@ impl Analyzer {
             critical_frequency_hz: freq,
             yaw_per_lateral,
             phase_deg: phase,
-            kinematic_wavelength,
-            kinematic_frequency_per_speed: 1.0 / kinematic_wavelength,
+            kinematic_wavelength: Some(kinematic_wavelength),
+            kinematic_frequency_per_speed: Some(1.0 / kinematic_wavelength),
             approx_critical_speed,
             approx_relative_error,
             approx_relative_error_undamped,
+            closed_form: None,
             damped,
-            max_damping_factor,
+            max_damping_factor: Some(max_damping_factor),
             stable_at_all_speeds,
             explanation,
             sensitivities,
@@ -733,7 +564,8 @@ impl Analyzer {
             min_damping_threshold: options.min_damping,
             min_damping_speed: modal.threshold.map(|t| t.0),
             min_damping_mode: modal.threshold.map(|t| t.1),
-            critical_mode: modal.critical_mode,
+            below_threshold_from_start: modal.threshold.is_some_and(|t| t.2),
+            critical_mode,
             wheel_rail_inputs: spec.wheel_rail_sources().clone(),
         })
     }
@@ -809,81 +641,10 @@ impl Analyzer {
         Ok((sensitivities, sensitivities_fd))
     }
 
-    /// The modal sweep from `top/MODAL_SPEEDS` to `top`, with the least damping, the threshold speed and
-    /// the critical mode's body shares (`critical`: speed and ω in rad/s).
-    fn modes(
-        &self,
-        b: &Bindings,
-        top: f64,
-        threshold: f64,
-        critical: Option<(f64, f64)>,
-    ) -> Result<ModalResults, String> {
-        let system = ModalModel::new(&self.model, b.clone()).map_err(|e| e.to_string())?;
-        let speeds: Vec<f64> = (1..=MODAL_SPEEDS).map(|i| top * i as f64 / MODAL_SPEEDS as f64).collect();
-        if speeds.iter().any(|v| !v.is_finite()) || top.is_nan() || top <= 0.0 {
-            return Err("the speed range of the modal analysis is not finite (is --max-speed too large?)".into());
-        }
-        let sweep = numeric::modal_sweep(&system, &speeds).map_err(|e| format!("modal analysis: {e}"))?;
-        let numbers = mode_numbers(&sweep.branches);
-        let modes: Vec<ModeTrack> = sweep
-            .branches
-            .iter()
-            .zip(&numbers)
-            .filter(|(_, (_, listed))| *listed)
-            .map(|(branch, (mode, _))| ModeTrack {
-                mode: *mode,
-                frequency_hz: branch.iter().map(|p| p.frequency).collect(),
-                damping_ratio: branch.iter().map(|p| p.damping_ratio).collect(),
-            })
-            .collect();
-        let minimum = sweep
-            .minimum_damping(&system)
-            .map_err(|e| format!("modal analysis: {e}"))?
-            .map(|m| (m.damping_ratio, m.speed, numbers[m.branch].0));
-        let threshold = sweep
-            .threshold_speed(&system, threshold)
-            .map_err(|e| format!("modal analysis: {e}"))?
-            .map(|t| (t.speed, numbers[t.branch].0));
-        let critical_mode = match critical {
-            Some((vc, omega)) => {
-                let shares = numeric::body_shares(&system, vc, Complex64::new(0.0, omega))
-                    .map_err(|e| format!("critical mode shape: {e}"))?;
-                let main = shares.iter().max_by(|x, y| x.1.total_cmp(&y.1)).map(|x| x.0.clone()).unwrap_or_default();
-                let coordinates: Vec<String> = (0..system.coordinate_count()).map(|i| system.coordinate(i).0).collect();
-                Some(CriticalMode {
-                    name: format!("{main} hunting ({} coupled)", coordinates.join(", ")),
-                    shares: shares.into_iter().collect(),
-                })
-            }
-            None => None,
-        };
-        Ok(ModalResults { speeds, modes, minimum, threshold, critical_mode })
+    /// The analysis figures as `(file name, SVG)`: `real-parts.svg`, `root-locus.svg`,
+    /// `mode-frequencies.svg` and `mode-damping.svg` (the last two when the modes were computed).
+    pub fn figures(&self, spec: &VehicleSpec, a: &Analysis) -> Result<Vec<(String, String)>, String> {
+        let system = ModalModel::new(&self.model, self.checked_groups(spec)?).map_err(|e| e.to_string())?;
+        crate::figures::figures(&system, a, if spec.units().name() == "si" { "m/s" } else { "ft/s" })
     }
-
-    /// The state matrices' eigenvalues as a root locus over speed (for the figures).
-    pub(crate) fn locus(&self, spec: &VehicleSpec, speeds: &[f64]) -> Result<numeric::RootLocus, String> {
-        let b = self.checked_groups(spec)?;
-        let system = ModalModel::new(&self.model, b).map_err(|e| e.to_string())?;
-        numeric::root_locus(
-            |v| {
-                let a = system.state_matrix(v);
-                if a.iter().all(|x| x.is_finite()) {
-                    Ok(a)
-                } else {
-                    Err(numeric::NumericError::NonFinite { what: "state matrix" })
-                }
-            },
-            speeds,
-        )
-        .map_err(|e| e.to_string())
-    }
-}
-
-#[derive(Default)]
-struct ModalResults {
-    speeds: Vec<f64>,
-    modes: Vec<ModeTrack>,
-    minimum: Option<(f64, f64, usize)>,
-    threshold: Option<(f64, usize)>,
-    critical_mode: Option<CriticalMode>,
 }

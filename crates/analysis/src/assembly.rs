@@ -1,82 +1,44 @@
 //! The analysis of an assembled vehicle — a flexible bogie, a two-axle vehicle or a bogie
-//! vehicle — as a commercial modal analysis reports it.
+//! vehicle — as a commercial modal analysis reports it ([`AssemblyAnalyzer`]).
 //!
 //! The critical speed is found twice, independently: exactly in speed (the last Hurwitz minor
 //! `Δ_{n−1}(w)`, `w = 1/V`, with exact rational coefficients and its roots isolated exactly,
 //! [`raildyn::exact`]) and from the eigenvalues of the state matrix `A(V)` scanned in `ln V`
 //! ([`raildyn::system::critical_speed_from_eigenvalues`]). The two must agree to
-//! `AGREEMENT` (1e-9); where they do not, the exact value is trusted (it involves no rounding) and
-//! the disagreement is reported. The critical mode is named by the body that holds the largest
-//! share of its displacements. The paper's closed forms (eqs. 14, 42) and the kinematic
+//! [`CRITICAL_SPEED_AGREEMENT`]; where they do not, the exact value is trusted (it involves no
+//! rounding) and the disagreement is reported. The critical mode is named by the body that holds the
+//! largest share of its displacements. The paper's closed forms (eqs. 14, 42) and the kinematic
 //! wavelength are for a single wheelset or a rigid bogie only, and are not given here.
+//!
+//! Sensitivities `S_θ = (θ/V_c) ∂V_c/∂θ` to every value θ of the file come from the derivative of
+//! the crossing eigenvalue, not from repeated searches: with `P(λ) = Σ_{k,j} T_{kj} λ^k V^{−j}` (the
+//! derived `M`, `C(V)`, `K(V)`), `x` and `y` its right and left null vectors at `(λ_c, V_c)`,
+//! `∂λ/∂q = −yᴴ(∂P/∂q)x / yᴴ(∂P/∂λ)x` for `q = θ` (the symbolic derivative `∂T_{kj}/∂θ`) and
+//! `q = V`; the crossing `Re λ(V_c(θ), θ) = 0` moves by `∂V_c/∂θ = −Re(∂λ/∂θ)/Re(∂λ/∂V)`. They are
+//! checked by central differences of the critical speed (each perturbed vehicle's crossing found by
+//! secant iteration on the spectral abscissa near `V_c`).
 
-use crate::analyzer::{CriticalMode, ModeTrack, mode_numbers};
-use numeric::{body_shares, modal_sweep};
-use raildyn::nested::Vehicle;
-use raildyn::system::{VehicleSystem, critical_speed_from_eigenvalues};
-use serde::Serialize;
+use crate::modes::{self, ModalResults, modal_results};
+use crate::results::{Analysis, CRITICAL_SPEED_AGREEMENT, Options, agree};
+use algebra::{Matrix, RatFunc, Var};
+use numeric::{Complex64, DMatrix, SpeedDependentSystem};
+use raildyn::evaluate::{Bindings, evaluate};
+use raildyn::exact::exact_stability_with;
+use raildyn::nested::{AssemblySpec, Vehicle, VehicleKind};
+use raildyn::system::{SymbolicSystem, VehicleSystem, critical_speed_from_eigenvalues};
 use sigfig::sig;
 use std::collections::BTreeMap;
-
-/// Largest relative difference accepted between the exact and the eigenvalue critical speeds: the
-/// exact bracket is 1e-12 wide and the eigenvalue scan resolves the crossing to 1e-15.
-const AGREEMENT: f64 = 1e-9;
 
 /// Speeds of the modal table.
 const MODAL_SPEEDS: usize = 60;
 
-/// The analysis of an assembled vehicle (file units; `null` where there is none).
-#[derive(Clone, Debug, Serialize)]
-pub struct AssemblyAnalysis {
-    /// Model kind.
-    pub model: String,
-    /// Unit system of the file.
-    pub units: String,
-    /// Critical speed exact in speed (the midpoint of an exact bracket at most 1e-12 wide).
-    pub critical_speed: Option<f64>,
-    /// The exact bracket of the critical speed, as decimals.
-    pub critical_speed_bracket: Option<(f64, f64)>,
-    /// Critical speed from the eigenvalue scan.
-    pub critical_speed_eigen: Option<f64>,
-    /// Whether the two agree to 1e-9 relative (or both find none).
-    pub methods_agree: bool,
-    /// The method trusted: `both` when they agree, `hurwitz` (exact in speed) when they do not.
-    pub trusted_method: Option<String>,
-    /// The trusted critical speed.
-    pub trusted_critical_speed: Option<f64>,
-    /// What disagrees, when the methods do.
-    pub disagreement: Option<String>,
-    /// Frequency of the critical mode, Hz.
-    pub critical_frequency_hz: Option<f64>,
-    /// The critical mode: its name (the bogie or body that holds the largest share, "… hunting") and
-    /// each body's share `Σ|φᵢ|² / Σ|φ|²` of its displacements.
-    pub critical_mode: Option<CriticalMode>,
-    /// Stable at every speed.
-    pub stable_at_all_speeds: bool,
-    /// Why there is no critical speed, when there is none.
-    pub explanation: Option<String>,
-    /// The speeds of the modal table.
-    pub modal_speeds: Vec<f64>,
-    /// Every mode's frequency (Hz) and damping ratio over `modal_speeds`.
-    pub modes: Vec<ModeTrack>,
-    /// Least damping ratio over the modal speeds, and where.
-    pub minimum_damping_ratio: Option<f64>,
-    /// Speed of the least damping ratio.
-    pub minimum_damping_speed: Option<f64>,
-    /// The mode that holds it.
-    pub minimum_damping_mode: Option<usize>,
-    /// The damping-ratio threshold.
-    pub min_damping_threshold: f64,
-    /// First speed at which a damping ratio falls below the threshold.
-    pub min_damping_speed: Option<f64>,
-    /// The mode that falls below it.
-    pub min_damping_mode: Option<usize>,
-    /// True when it is below the threshold already at the lowest modal speed.
-    pub below_threshold_from_start: bool,
-    /// Why the paper's closed forms are not reported.
-    pub closed_form: String,
-    /// Where f, f′ and λ came from (given, or computed from the contact; see `raildyn::wheel_rail`).
-    pub wheel_rail_inputs: raildyn::WheelRailSources,
+/// Relative step of the finite-difference check of the sensitivities.
+const FD_STEP: f64 = 1e-4;
+
+/// The prepared, symbolic side of the analysis of one assembled kind.
+pub struct AssemblyAnalyzer {
+    kind: VehicleKind,
+    symbolic: SymbolicSystem,
 }
 
 /// The name of a mode held mostly by `body`: its bogie or the car body, hunting.
@@ -85,105 +47,326 @@ fn mode_name(body: &str) -> String {
     format!("{group} hunting")
 }
 
-/// Analyses `vehicle` (an assembly) up to `speed_limit` (file units; default 100 × the reference
-/// speed, or twice the exact critical speed if that is higher).
-pub fn analyze_assembly(
-    vehicle: &Vehicle,
-    speed_limit: Option<f64>,
-    min_damping: f64,
-) -> Result<AssemblyAnalysis, String> {
-    let system = VehicleSystem::from_vehicle(vehicle).map_err(|e| e.to_string())?;
-    let exact = raildyn::exact::exact_stability(vehicle).map_err(|e| e.to_string())?;
-    let exact_critical = exact.critical().cloned();
-    let reference = vehicle.reference_speed();
-    let upper =
-        speed_limit.unwrap_or_else(|| (100.0 * reference).max(exact_critical.as_ref().map_or(0.0, |c| 2.0 * c.speed)));
-    let lower = upper * 1e-4;
-    let eigen = critical_speed_from_eigenvalues(&system, lower, upper).map_err(|e| e.to_string())?;
-    let exact_in_range = exact_critical.as_ref().filter(|c| c.speed <= upper);
-    let critical_speed = exact_in_range.map(|c| c.speed);
-    let critical_speed_eigen = eigen.as_ref().map(|c| c.parameter);
-    let methods_agree = match (critical_speed, critical_speed_eigen) {
-        (Some(a), Some(b)) => ((a - b) / a).abs() <= AGREEMENT,
-        (None, None) => true,
-        _ => false,
-    };
-    let disagreement = (!methods_agree).then(|| {
-        let show = |x: Option<f64>| x.map_or("none".to_owned(), |v| sig(v, 10));
-        format!(
-            "the exact critical speed ({}) and the eigenvalue scan's ({}) differ by more than {AGREEMENT:e}; the \
-             exact value is trusted: it is decided in exact rational arithmetic",
-            show(critical_speed),
-            show(critical_speed_eigen)
-        )
-    });
-    let (critical_frequency_hz, critical_mode) = match &eigen {
-        Some(c) if methods_agree => {
-            let shares = body_shares(&system, c.parameter, c.eigenvalue).map_err(|e| e.to_string())?;
-            let main = shares.iter().max_by(|x, y| x.1.total_cmp(&y.1)).map(|x| x.0.clone()).unwrap_or_default();
-            let shares: BTreeMap<String, f64> = shares.into_iter().collect();
-            (Some(c.frequency / std::f64::consts::TAU), Some(CriticalMode { name: mode_name(&main), shares }))
+/// The numeric value of a symbolic matrix.
+fn numeric_matrix(m: &Matrix<RatFunc>, b: &Bindings) -> Result<DMatrix<f64>, String> {
+    let n = m.rows();
+    let mut out = DMatrix::zeros(n, n);
+    for i in 0..n {
+        for k in 0..n {
+            if !m.get(i, k).is_zero() {
+                out[(i, k)] = evaluate(m.get(i, k), b).map_err(|e| e.to_string())?;
+            }
         }
-        _ => (None, None),
-    };
-    let stable_at_all_speeds = exact.stable_at_low_speed && exact.critical().is_none();
-    let explanation = match (critical_speed, stable_at_all_speeds) {
-        (Some(_), _) => None,
-        (None, true) => Some("the last Hurwitz minor keeps its sign at every speed: stable at all speeds".to_owned()),
-        (None, false) if !exact.stable_at_low_speed => Some("unstable already at the lowest speeds".to_owned()),
-        (None, false) => Some(format!("no critical speed up to {}", sig(upper, 4))),
-    };
-    // Modal table as for the paper's models: equal steps up to 1.5 × the critical speed (or the
-    // upper speed when there is none).
-    let modal_top = critical_speed.map_or(upper, |v| (1.5 * v).min(upper));
-    let speeds: Vec<f64> = (1..=MODAL_SPEEDS).map(|i| modal_top * i as f64 / MODAL_SPEEDS as f64).collect();
-    let sweep = modal_sweep(&system, &speeds).map_err(|e| e.to_string())?;
-    let minimum = sweep.minimum_damping(&system).map_err(|e| e.to_string())?;
-    let threshold = sweep.threshold_speed(&system, min_damping).map_err(|e| e.to_string())?;
-    let numbers = mode_numbers(&sweep.branches);
-    let modes: Vec<ModeTrack> = sweep
-        .branches
-        .iter()
-        .zip(&numbers)
-        .filter(|(_, (_, listed))| *listed)
-        .map(|(branch, (mode, _))| ModeTrack {
-            mode: *mode,
-            frequency_hz: branch.iter().map(|p| p.frequency).collect(),
-            damping_ratio: branch.iter().map(|p| p.damping_ratio).collect(),
-        })
-        .collect();
-    Ok(AssemblyAnalysis {
-        model: vehicle.kind().name().to_owned(),
-        units: vehicle.units().name().to_owned(),
-        critical_speed,
-        critical_speed_bracket: exact_in_range.map(|c| (c.bracket.0.to_f64(), c.bracket.1.to_f64())),
-        critical_speed_eigen,
-        methods_agree,
-        trusted_method: Some(if methods_agree { "both" } else { "hurwitz" }.to_owned()),
-        trusted_critical_speed: critical_speed,
-        disagreement,
-        critical_frequency_hz,
-        critical_mode,
-        stable_at_all_speeds,
-        explanation,
-        modal_speeds: speeds,
-        modes,
-        minimum_damping_ratio: minimum.map(|m| m.damping_ratio),
-        minimum_damping_speed: minimum.map(|m| m.speed),
-        minimum_damping_mode: minimum.map(|m| numbers[m.branch].0),
-        min_damping_threshold: min_damping,
-        min_damping_speed: threshold.map(|t| t.speed),
-        min_damping_mode: threshold.map(|t| numbers[t.branch].0),
-        below_threshold_from_start: threshold.is_some_and(|t| t.below_from_start),
-        wheel_rail_inputs: vehicle.wheel_rail_sources().clone(),
-        closed_form: "the paper's closed forms (eqs. 14, 42) and the kinematic wavelength are for a single \
-                      wheelset or a rigid bogie; they do not apply to this vehicle"
-            .to_owned(),
-    })
+    }
+    Ok(out)
+}
+
+/// `Σ_{k,j} c_{kj} T_{kj}` for term matrices `terms[k][j]` and complex weights `c_{kj}`.
+fn combine(terms: &[Vec<DMatrix<f64>>], weight: impl Fn(usize, usize) -> Complex64) -> DMatrix<Complex64> {
+    let n = terms[0][0].nrows();
+    let mut out = DMatrix::from_element(n, n, Complex64::new(0.0, 0.0));
+    for (k, row) in terms.iter().enumerate() {
+        for (j, t) in row.iter().enumerate() {
+            let c = weight(k, j);
+            if c != Complex64::new(0.0, 0.0) {
+                out.zip_apply(t, |o, x| *o += c * x);
+            }
+        }
+    }
+    out
+}
+
+/// The crossing of the spectral abscissa nearest `guess`, by secant iteration (settled to 1e-11
+/// relative: the abscissa is only known to rounding level, so the last steps are noise), or by
+/// bisection within 0.1 % of `guess` where the secant does not settle.
+fn crossing_near(system: &VehicleSystem, guess: f64) -> Option<f64> {
+    let g = |v: f64| numeric::eigenvalues(&system.state_matrix(v)).ok().map(|e| numeric::spectral_abscissa(&e));
+    let (mut a, mut b) = (guess * (1.0 - 1e-4), guess * (1.0 + 1e-4));
+    let (mut fa, mut fb) = (g(a)?, g(b)?);
+    for _ in 0..50 {
+        if fb == 0.0 || fb == fa {
+            break;
+        }
+        let c = b - fb * (b - a) / (fb - fa);
+        if !c.is_finite() || c <= 0.0 {
+            return None;
+        }
+        (a, fa) = (b, fb);
+        b = c;
+        fb = g(b)?;
+        if (b - a).abs() <= 1e-14 * b {
+            break;
+        }
+    }
+    if (b - a).abs() <= 1e-11 * b || fb == 0.0 {
+        return Some(b);
+    }
+    // Two crossing branches close together (a bogie vehicle's front and rear bogies) make the abscissa
+    // kinked: bisect instead.
+    let (mut lo, mut hi) = (guess * (1.0 - 1e-3), guess * (1.0 + 1e-3));
+    if !(g(lo)? < 0.0 && g(hi)? >= 0.0) {
+        return None;
+    }
+    while hi - lo > 1e-14 * hi {
+        let mid = 0.5 * (lo + hi);
+        if g(mid)? < 0.0 { lo = mid } else { hi = mid }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+impl AssemblyAnalyzer {
+    /// Derives the model of an assembled kind.
+    pub fn new(kind: VehicleKind) -> Result<AssemblyAnalyzer, String> {
+        if matches!(kind, VehicleKind::Wheelset | VehicleKind::Bogie) {
+            return Err(format!("the `{kind}` is analysed by `Analyzer` (the paper's models)"));
+        }
+        Ok(AssemblyAnalyzer { kind, symbolic: SymbolicSystem::derive(kind).map_err(|e| e.to_string())? })
+    }
+
+    /// The numeric system of `vehicle`.
+    pub fn system(&self, vehicle: &Vehicle) -> Result<VehicleSystem, String> {
+        self.symbolic.evaluate(vehicle).map_err(|e| e.to_string())
+    }
+
+    fn assembly<'v>(&self, vehicle: &'v Vehicle) -> Result<&'v AssemblySpec, String> {
+        match vehicle {
+            Vehicle::Assembly(spec) if spec.kind() == self.kind => Ok(spec),
+            _ => Err(format!("this analyzer is for a `{}`, the vehicle is a `{}`", self.kind, vehicle.kind())),
+        }
+    }
+
+    /// Analyses `vehicle` (an assembly of this analyzer's kind) up to `options.speed_limit` (file
+    /// units; default 100 × the reference speed, or twice the exact critical speed if that is higher).
+    pub fn analyze(&self, vehicle: &Vehicle, options: &Options) -> Result<Analysis, String> {
+        options.checked()?;
+        let spec = self.assembly(vehicle)?;
+        let system = self.system(vehicle)?;
+        let exact = exact_stability_with(&self.symbolic, vehicle).map_err(|e| e.to_string())?;
+        let exact_critical = exact.critical().cloned();
+        let reference = vehicle.reference_speed();
+        let upper = options
+            .speed_limit
+            .unwrap_or_else(|| (100.0 * reference).max(exact_critical.as_ref().map_or(0.0, |c| 2.0 * c.speed)));
+        let lower = upper * 1e-4;
+        let eigen = critical_speed_from_eigenvalues(&system, lower, upper).map_err(|e| e.to_string())?;
+        let exact_in_range = exact_critical.as_ref().filter(|c| c.speed <= upper);
+        let critical_speed = exact_in_range.map(|c| c.speed);
+        let critical_speed_eigen = eigen.as_ref().map(|c| c.parameter);
+        let methods_agree = match (critical_speed, critical_speed_eigen) {
+            (Some(a), Some(b)) => agree(a, b),
+            (None, None) => true,
+            _ => false,
+        };
+        let disagreement = (!methods_agree).then(|| {
+            let show = |x: Option<f64>| x.map_or("none".to_owned(), |v| sig(v, 10));
+            format!(
+                "the exact critical speed ({}) and the eigenvalue scan's ({}) differ by more than \
+                 {CRITICAL_SPEED_AGREEMENT:e}; the exact value is trusted: it is decided in exact rational arithmetic",
+                show(critical_speed),
+                show(critical_speed_eigen)
+            )
+        });
+        let crossing = eigen.as_ref().filter(|_| methods_agree);
+        let critical_frequency_hz = crossing.map(|c| c.frequency / std::f64::consts::TAU);
+        let stable_at_all_speeds = exact.stable_at_low_speed && exact.critical().is_none();
+        let explanation = match (critical_speed, stable_at_all_speeds) {
+            (Some(_), _) => None,
+            (None, true) => {
+                Some("the last Hurwitz minor keeps its sign at every speed: stable at all speeds".to_owned())
+            }
+            (None, false) if !exact.stable_at_low_speed => Some("unstable already at the lowest speeds".to_owned()),
+            (None, false) => Some(format!("no critical speed up to {}", sig(upper, 4))),
+        };
+        let (sensitivities, sensitivities_fd) = match (options.sensitivities, critical_speed, crossing) {
+            (true, Some(vc), Some(_)) => self.sensitivities(spec, &system, vc)?,
+            _ => (BTreeMap::new(), BTreeMap::new()),
+        };
+        // Modal table in equal steps up to 1.5 × the critical speed (or the upper speed when there is none).
+        let modal_top = critical_speed.map_or(upper, |v| (1.5 * v).min(upper));
+        let (modal, critical_mode) = if options.modes {
+            let modal = modal_results(&system, modal_top, MODAL_SPEEDS, options.min_damping)?;
+            let mode = match crossing {
+                Some(c) => Some(modes::critical_mode(&system, c.parameter, c.eigenvalue, mode_name)?),
+                None => None,
+            };
+            (modal, mode)
+        } else {
+            (ModalResults::default(), None)
+        };
+        let damped = spec.keyed_values().iter().any(|(key, _, v)| key.contains(".c_") && *v != 0.0);
+        let a = Analysis {
+            model: vehicle.kind().name().to_owned(),
+            units: vehicle.units().name().to_owned(),
+            critical_speed,
+            critical_speed_bracket: exact_in_range.map(|c| (c.bracket.0.to_f64(), c.bracket.1.to_f64())),
+            critical_speed_eigen,
+            methods_agree,
+            trusted_method: Some(if methods_agree { "both" } else { "hurwitz" }.to_owned()),
+            trusted_critical_speed: critical_speed,
+            disagreement,
+            critical_frequency_hz,
+            yaw_per_lateral: None,
+            phase_deg: None,
+            kinematic_wavelength: None,
+            kinematic_frequency_per_speed: None,
+            approx_critical_speed: None,
+            approx_relative_error: None,
+            approx_relative_error_undamped: None,
+            closed_form: Some(
+                "the paper's closed forms (eqs. 14, 42) and the kinematic wavelength are for a single wheelset or a \
+                 rigid bogie; they do not apply to this vehicle"
+                    .to_owned(),
+            ),
+            damped,
+            max_damping_factor: None,
+            stable_at_all_speeds,
+            explanation,
+            sensitivities,
+            sensitivities_fd,
+            speed_limit: upper,
+            modal_speeds: modal.speeds,
+            modes: modal.modes,
+            minimum_damping_ratio: modal.minimum.map(|m| m.0),
+            minimum_damping_speed: modal.minimum.map(|m| m.1),
+            minimum_damping_mode: modal.minimum.map(|m| m.2),
+            min_damping_threshold: options.min_damping,
+            min_damping_speed: modal.threshold.map(|t| t.0),
+            min_damping_mode: modal.threshold.map(|t| t.1),
+            below_threshold_from_start: modal.threshold.is_some_and(|t| t.2),
+            critical_mode,
+            wheel_rail_inputs: vehicle.wheel_rail_sources().clone(),
+        };
+        if let Some(name) = a.non_finite() {
+            return Err(format!(
+                "the {name} of this vehicle is not a finite number (its values are outside the range the analysis \
+                 can compute in floating point)"
+            ));
+        }
+        Ok(a)
+    }
+
+    /// Sensitivities of the critical speed `vc` to every finite value of the file that the model uses,
+    /// from the crossing eigenvalue's derivatives, and by central differences.
+    fn sensitivities(
+        &self,
+        spec: &AssemblySpec,
+        system: &VehicleSystem,
+        vc: f64,
+    ) -> Result<(BTreeMap<String, f64>, BTreeMap<String, f64>), String> {
+        let bindings: Bindings = spec.symbols().into_iter().map(|(s, v)| (s.to_owned(), v)).collect();
+        let values = numeric::eigenvalues(&system.state_matrix(vc)).map_err(|e| e.to_string())?;
+        let lambda = values
+            .iter()
+            .copied()
+            .max_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)))
+            .ok_or("no eigenvalues")?;
+        let terms: Vec<Vec<DMatrix<f64>>> = self
+            .symbolic
+            .terms
+            .iter()
+            .map(|row| row.iter().map(|m| numeric_matrix(m, &bindings)).collect::<Result<Vec<_>, _>>())
+            .collect::<Result<_, _>>()?;
+        let power = |k: usize, j: usize| lambda.powu(k as u32) * vc.powi(-(j as i32));
+        let p = combine(&terms, power);
+        // Right and left null vectors of P(λ_c) from its smallest singular value.
+        let svd = p.svd(true, true);
+        let (u, v_t) = (svd.u.ok_or("no SVD")?, svd.v_t.ok_or("no SVD")?);
+        let k = (0..svd.singular_values.len())
+            .min_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]))
+            .ok_or("empty SVD")?;
+        let x: Vec<Complex64> = v_t.row(k).iter().map(|z| z.conj()).collect();
+        let y: Vec<Complex64> = u.column(k).iter().copied().collect();
+        let form = |b: &DMatrix<Complex64>| -> (Complex64, f64) {
+            let (mut sum, mut size) = (Complex64::new(0.0, 0.0), 0.0);
+            for (i, yi) in y.iter().enumerate() {
+                for (j, xj) in x.iter().enumerate() {
+                    let t = yi.conj() * b[(i, j)] * xj;
+                    sum += t;
+                    size += t.norm();
+                }
+            }
+            (sum, size)
+        };
+        let by_lambda = form(&combine(&terms, |k, j| {
+            if k == 0 { Complex64::new(0.0, 0.0) } else { k as f64 * lambda.powu(k as u32 - 1) * vc.powi(-(j as i32)) }
+        }))
+        .0;
+        let by_speed = -form(&combine(&terms, |k, j| -(j as f64) * lambda.powu(k as u32) * vc.powi(-(j as i32) - 1))).0
+            / by_lambda;
+        if by_speed.re == 0.0 || !by_speed.re.is_finite() {
+            return Err("the critical eigenvalue does not cross the imaginary axis transversally".into());
+        }
+        let mut derived = BTreeMap::new();
+        let mut by_differences = BTreeMap::new();
+        for (key, symbol, value) in spec.keyed_values() {
+            if !value.is_finite() {
+                continue; // a coned tread: R = ∞ has no relative change
+            }
+            let var = Var::new(symbol);
+            let d_terms: Vec<Vec<Matrix<RatFunc>>> = self
+                .symbolic
+                .terms
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .map(|m| {
+                            let mut d = Matrix::zeros(m.rows(), m.rows());
+                            for i in 0..m.rows() {
+                                for j in 0..m.rows() {
+                                    d.set(i, j, m.get(i, j).derivative(var));
+                                }
+                            }
+                            d
+                        })
+                        .collect()
+                })
+                .collect();
+            if d_terms.iter().flatten().all(|m| (0..m.rows()).all(|i| (0..m.rows()).all(|j| m.get(i, j).is_zero()))) {
+                continue; // the model does not use this value
+            }
+            let d_numeric: Vec<Vec<DMatrix<f64>>> = d_terms
+                .iter()
+                .map(|row| row.iter().map(|m| numeric_matrix(m, &bindings)).collect::<Result<Vec<_>, _>>())
+                .collect::<Result<_, _>>()?;
+            let (sum, size) = form(&combine(&d_numeric, power));
+            let by_value = -sum / by_lambda;
+            // Terms that cancel to rounding level, or a value of zero, give exactly 0, not ±1e-16.
+            let s = if value == 0.0 || by_value.re.abs() <= 1e-12 * size / by_lambda.norm() {
+                0.0
+            } else {
+                -value * by_value.re / (vc * by_speed.re)
+            };
+            if !s.is_finite() {
+                return Err(format!("the sensitivity of the critical speed to {key} overflows for this vehicle"));
+            }
+            derived.insert(key.clone(), s);
+            if value != 0.0 {
+                let at = |factor: f64| -> Option<f64> {
+                    let mut b = bindings.clone();
+                    b.insert(symbol.to_owned(), value * factor);
+                    crossing_near(&self.symbolic.evaluate_symbols(&b).ok()?, vc)
+                };
+                if let (Some(up), Some(down)) = (at(1.0 + FD_STEP), at(1.0 - FD_STEP)) {
+                    let fd = (up - down) / (2.0 * FD_STEP * vc);
+                    if fd.is_finite() {
+                        by_differences.insert(key, fd);
+                    }
+                }
+            }
+        }
+        Ok((derived, by_differences))
+    }
+
+    /// The analysis figures as `(file name, SVG)`: `real-parts.svg`, `root-locus.svg`,
+    /// `mode-frequencies.svg` and `mode-damping.svg` (the last two when the modes were computed).
+    pub fn figures(&self, vehicle: &Vehicle, a: &Analysis) -> Result<Vec<(String, String)>, String> {
+        let system = self.system(vehicle)?;
+        crate::figures::figures(&system, a, if vehicle.units().name() == "si" { "m/s" } else { "ft/s" })
+    }
 }
 
 /// The Markdown report of an assembly analysis.
-pub fn assembly_report(file: &str, a: &AssemblyAnalysis, speed_unit: &str) -> String {
+pub fn assembly_report(file: &str, a: &Analysis, speed_unit: &str) -> String {
     let show = |x: Option<f64>, d: usize| x.map_or("none".to_owned(), |v| sig(v, d));
     let mut r = format!("# Stability analysis of `{file}`\n\nModel `{}`, {} units.\n\n", a.model, a.units);
     r.push_str("| quantity | value |\n|---|---|\n");
@@ -208,7 +391,9 @@ pub fn assembly_report(file: &str, a: &AssemblyAnalysis, speed_unit: &str) -> St
         if a.below_threshold_from_start { "already at the lowest speed analysed," } else { "from" },
         show(a.min_damping_speed, 6)
     ));
-    r.push_str(&format!("| closed form (eq. 14/42), kinematic wavelength | not applicable: {} |\n", a.closed_form));
+    if let Some(why) = &a.closed_form {
+        r.push_str(&format!("| closed form (eq. 14/42), kinematic wavelength | not applicable: {why} |\n"));
+    }
     r.push('\n');
     r.push_str(&a.wheel_rail_inputs.markdown(sig, &Default::default()));
     if let Some(d) = &a.disagreement {
@@ -237,5 +422,13 @@ pub fn assembly_report(file: &str, a: &AssemblyAnalysis, speed_unit: &str) -> St
         }
         r.push('\n');
     }
+    crate::report::sensitivity_section(
+        &mut r,
+        a,
+        "by the derivative of the crossing eigenvalue (`∂λ/∂θ = −yᴴ(∂P/∂θ)x / yᴴ(∂P/∂λ)x`), checked by central \
+         differences of the critical speed; every value of the file the model uses (the reference speed only \
+         scales `w = V₀/V`, so V_c does not depend on it; a coned tread's infinite radius has no relative change)",
+    );
+    crate::report::figure_section(&mut r, a);
     r
 }

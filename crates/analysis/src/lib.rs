@@ -1,4 +1,6 @@
-//! The verified theory applied to an engineer's own wheelset or bogie.
+//! The verified theory applied to an engineer's own vehicle: the paper's wheelset and rigid bogie
+//! ([`Analyzer`]) and the assembled vehicles — flexible bogie, two-axle vehicle, bogie vehicle
+//! ([`AssemblyAnalyzer`]) — with one result type for every kind ([`Analysis`]).
 //!
 //! This crate owns the analysis of a user's vehicle file and its report; it depends on the
 //! physics (`raildyn`), the numerics (`numeric`) and the chart drawing (`charts`), never on the
@@ -26,8 +28,11 @@
 mod analyzer;
 mod assembly;
 mod figures;
+mod modes;
 mod report;
+mod results;
 
-pub use analyzer::{Analysis, Analyzer, CriticalMode, DEFAULT_MIN_DAMPING, ModeTrack, Options};
-pub use assembly::{AssemblyAnalysis, analyze_assembly, assembly_report};
+pub use analyzer::Analyzer;
+pub use assembly::{AssemblyAnalyzer, assembly_report};
 pub use report::report;
+pub use results::{Analysis, CRITICAL_SPEED_AGREEMENT, CriticalMode, DEFAULT_MIN_DAMPING, ModeTrack, Options};

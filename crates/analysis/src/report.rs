@@ -1,7 +1,7 @@
 //! The Markdown report of an analysis, every physical quantity with its unit and every row saying
 //! which model (the vehicle as given, or a named simplified one) its number belongs to.
 
-use crate::analyzer::Analysis;
+use crate::results::Analysis;
 use raildyn::vehicle::VehicleSpec;
 use sigfig::sig;
 
@@ -51,13 +51,13 @@ pub fn report(file: &str, spec: &VehicleSpec, a: &Analysis) -> String {
         ),
         (
             format!("kinematic wavelength ({})", unit.0),
-            sig(a.kinematic_wavelength, 5),
+            num(a.kinematic_wavelength, 5),
             "pure rolling (large-creep limit): contact geometry only, applies to every vehicle; W65-EQ10 / W65-EQ44"
                 .to_owned(),
         ),
         (
             format!("kinematic frequency per speed (Hz per {})", unit.1),
-            sig(a.kinematic_frequency_per_speed, 5),
+            num(a.kinematic_frequency_per_speed, 5),
             "pure rolling, as above; W65-EQ10 / W65-EQ44".to_owned(),
         ),
         (
@@ -87,7 +87,7 @@ pub fn report(file: &str, spec: &VehicleSpec, a: &Analysis) -> String {
     rows.extend([
         (
             "maximum damping ratio of the kinematic mode, V → 0 (dimensionless)".into(),
-            sig(a.max_damping_factor, 4),
+            num(a.max_damping_factor, 4),
             "this vehicle (with its damping): W65-MAXDAMP / W65-BOGIE-MAXDAMP (derived form)".to_owned(),
         ),
         (
@@ -157,19 +157,35 @@ pub fn report(file: &str, spec: &VehicleSpec, a: &Analysis) -> String {
             out.push('\n');
         }
     }
-    if !a.sensitivities.is_empty() {
-        out.push_str(
-            "\n## Sensitivity of the critical speed\n\n`S = (p/V_c) ∂V_c/∂p` (dimensionless): relative change of critical \
-             speed per relative change of the parameter, by implicit differentiation of Δ₃ = 0, checked by central \
-             differences; only the parameters the model uses (the reference speed only scales the non-dimensional \
-             groups, so V_c does not depend on it).\n\n| parameter | S (derived) | S (finite differences) |\n|---|---|---|\n",
-        );
-        let mut by_size: Vec<(&String, &f64)> = a.sensitivities.iter().collect();
-        by_size.sort_by(|x, y| y.1.abs().total_cmp(&x.1.abs()).then(x.0.cmp(y.0)));
-        for (k, s) in by_size {
-            out.push_str(&format!("| {k} | {} | {} |\n", sig(*s, 5), num(a.sensitivities_fd.get(k).copied(), 5)));
-        }
+    sensitivity_section(
+        &mut out,
+        a,
+        "by implicit differentiation of Δ₃ = 0, checked by central differences; only the parameters the model \
+         uses (the reference speed only scales the non-dimensional groups, so V_c does not depend on it)",
+    );
+    figure_section(&mut out, a);
+    out
+}
+
+/// The sensitivity table, largest first (`how`: how they were computed and which parameters are listed).
+pub(crate) fn sensitivity_section(out: &mut String, a: &Analysis, how: &str) {
+    if a.sensitivities.is_empty() {
+        return;
     }
+    out.push_str(&format!(
+        "\n## Sensitivity of the critical speed\n\n`S = (p/V_c) ∂V_c/∂p` (dimensionless): relative change of critical \
+         speed per relative change of the parameter, {how}.\n\n| parameter | S (derived) | S (finite differences) |\n|---|---|---|\n"
+    ));
+    let mut by_size: Vec<(&String, &f64)> = a.sensitivities.iter().collect();
+    by_size.sort_by(|x, y| y.1.abs().total_cmp(&x.1.abs()).then(x.0.cmp(y.0)));
+    for (k, s) in by_size {
+        let fd = a.sensitivities_fd.get(k).map_or("—".to_owned(), |x| sig(*x, 5));
+        out.push_str(&format!("| {k} | {} | {fd} |\n", sig(*s, 5)));
+    }
+}
+
+/// Links to the figures the report folder holds.
+pub(crate) fn figure_section(out: &mut String, a: &Analysis) {
     out.push_str("\n![real parts](real-parts.svg)\n\n![root locus](root-locus.svg)\n");
     if !a.modes.is_empty() {
         out.push_str("\n![mode frequencies](mode-frequencies.svg)\n");
@@ -181,5 +197,4 @@ pub fn report(file: &str, spec: &VehicleSpec, a: &Analysis) -> String {
             );
         }
     }
-    out
 }

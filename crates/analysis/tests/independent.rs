@@ -229,8 +229,18 @@ fn kinematic_wavelength_against_klingel_and_the_large_creep_limit() {
         };
         let bogie = spec.bogie().map_or(0.0, |b| (b.semi_wheelbase() / l).powi(2));
         let klingel = TAU * (r0 * l * (1.0 + bogie) / conicity).sqrt();
-        close(&format!("{name}: kinematic wavelength (Klingel)"), a.kinematic_wavelength, klingel, 1e-12);
-        close(&format!("{name}: kinematic frequency per speed"), a.kinematic_frequency_per_speed, 1.0 / klingel, 1e-12);
+        close(
+            &format!("{name}: kinematic wavelength (Klingel)"),
+            a.kinematic_wavelength.expect("wavelength"),
+            klingel,
+            1e-12,
+        );
+        close(
+            &format!("{name}: kinematic frequency per speed"),
+            a.kinematic_frequency_per_speed.expect("frequency"),
+            1.0 / klingel,
+            1e-12,
+        );
         // Large creep, dimensional model: the oscillatory root is ω = 2πV/Λ.
         let mut t: toml::Table = spec.to_toml_string().parse().expect("toml");
         t.insert("creep_longitudinal".into(), float(spec.creep_longitudinal() * 1e6));
@@ -243,7 +253,12 @@ fn kinematic_wavelength_against_klingel_and_the_large_creep_limit() {
             .filter(|z| z.im > 0.0)
             .min_by(|x, y| x.norm().total_cmp(&y.norm()))
             .expect("oscillatory root");
-        close(&format!("{name}: kinematic wavelength (large creep)"), a.kinematic_wavelength, TAU * speed / z.im, 1e-5);
+        close(
+            &format!("{name}: kinematic wavelength (large creep)"),
+            a.kinematic_wavelength.expect("wavelength"),
+            TAU * speed / z.im,
+            1e-5,
+        );
     }
 }
 
@@ -254,7 +269,7 @@ fn coned_wheels_kinematic_wavelength_is_klingels() {
         let a = analyse(&spec);
         let (r0, l, lambda) = (spec.rolling_radius(), spec.contact_half_distance(), spec.contact_angle());
         let bogie = spec.bogie().map_or(0.0, |b| (b.semi_wheelbase() / l).powi(2));
-        close(file, a.kinematic_wavelength, TAU * (r0 * l * (1.0 + bogie) / lambda).sqrt(), 1e-12);
+        close(file, a.kinematic_wavelength.expect("wavelength"), TAU * (r0 * l * (1.0 + bogie) / lambda).sqrt(), 1e-12);
     }
 }
 
@@ -275,7 +290,7 @@ fn low_speed_damping_against_the_dimensional_model_at_a_tiny_speed() {
         };
         let (z1, z2) = (ratio_at(0.1), ratio_at(0.2));
         let limit = 2.0 * z1 - z2; // Richardson extrapolation to V = 0
-        close(&format!("{name}: maximum damping ratio"), a.max_damping_factor, limit, 1e-5);
+        close(&format!("{name}: maximum damping ratio"), a.max_damping_factor.expect("damping factor"), limit, 1e-5);
     }
 }
 

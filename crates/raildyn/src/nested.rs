@@ -202,6 +202,16 @@ impl AssemblySpec {
         FIELDS.iter().position(|f| f.table == table && f.key == key).and_then(|i| self.values[i])
     }
 
+    /// Every value of the file as `(table.key, model symbol, value)`, in file order
+    /// (`f64::INFINITY` for a coned tread); `reference_speed` is not among them.
+    pub fn keyed_values(&self) -> Vec<(String, &'static str, f64)> {
+        FIELDS
+            .iter()
+            .zip(&self.values)
+            .filter_map(|(f, v)| v.map(|v| (format!("{}.{}", f.table, f.key), f.symbol, v)))
+            .collect()
+    }
+
     /// Model symbol → value, in the file's units, with `V0`; `R` is absent for a coned tread.
     pub fn symbols(&self) -> Vec<(&'static str, f64)> {
         let mut out = vec![("V0", self.reference_speed)];
