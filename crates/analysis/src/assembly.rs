@@ -32,6 +32,9 @@ use std::collections::BTreeMap;
 /// Speeds of the modal table.
 const MODAL_SPEEDS: usize = 60;
 
+/// Sensitivities by file key (`table.key`).
+type Sensitivities = BTreeMap<String, f64>;
+
 /// Relative step of the finite-difference check of the sensitivities.
 const FD_STEP: f64 = 1e-4;
 
@@ -252,7 +255,7 @@ impl AssemblyAnalyzer {
         spec: &AssemblySpec,
         system: &VehicleSystem,
         vc: f64,
-    ) -> Result<(BTreeMap<String, f64>, BTreeMap<String, f64>), String> {
+    ) -> Result<(Sensitivities, Sensitivities), String> {
         let bindings: Bindings = spec.symbols().into_iter().map(|(s, v)| (s.to_owned(), v)).collect();
         let values = numeric::eigenvalues(&system.state_matrix(vc)).map_err(|e| e.to_string())?;
         let lambda = values
