@@ -62,6 +62,24 @@ pub struct Paper {
     pub year: u32,
     /// Journal reference.
     pub journal: String,
+    /// The journal's first and last page.
+    pub pages: [u32; 2],
+    /// The lines of the OCR copy at whose end the text breaks off mid-sentence and continues after
+    /// a page break (or a figure placed at a page boundary): the OCR copy has no page numbers, so
+    /// these bound the journal page of a line (see [`Paper::page_bounds`]).
+    #[serde(default)]
+    pub page_breaks: Vec<u32>,
+}
+
+impl Paper {
+    /// The journal pages a passage starting on OCR line `line` can be on: every listed break before
+    /// it moves the first possible page on by one, every break at or after it moves the last
+    /// possible page back by one (the breaks not visible in the OCR copy stay unknown).
+    pub fn page_bounds(&self, line: u32) -> (u32, u32) {
+        let before = self.page_breaks.iter().filter(|b| **b < line).count() as u32;
+        let after = self.page_breaks.len() as u32 - before;
+        (self.pages[0] + before, self.pages[1] - after)
+    }
 }
 
 /// Printed intermediate values of one example.
@@ -115,6 +133,13 @@ pub struct Claim {
     /// For matrices: the printed rows.
     #[serde(default)]
     pub matrix: Vec<Vec<String>>,
+    /// The line of the OCR copy (`wickens-1965.txt`) where the claim's passage starts (0: not located).
+    #[serde(default)]
+    pub line: u32,
+    /// The passage verbatim from the OCR copy, where the printed statement as entered here (a
+    /// formula in the parser's syntax, a number, an abridged sentence) differs from it.
+    #[serde(default)]
+    pub ocr: String,
     /// How the OCR text was read, where it is ambiguous.
     #[serde(default)]
     pub reading: String,

@@ -143,6 +143,11 @@ pub fn run(inputs: &Inputs) -> Result<Verification, String> {
     for claim in &ledger.claims {
         match check::check(&context, claim) {
             Ok(mut r) => {
+                if claim.line > 0 {
+                    let (first, last) = ledger.paper.page_bounds(claim.line);
+                    let pages = if first == last { format!("p. {first}") } else { format!("pp. {first}–{last}") };
+                    r.locator = Some(format!("OCR line {}, journal {pages}", claim.line));
+                }
                 r.assumptions = ledger
                     .assumptions
                     .iter()
@@ -180,6 +185,8 @@ impl Verification {
                 serde_json::json!({
                     "id": r.id,
                     "source": r.source,
+                    "locator": r.locator,
+                    "ocr": r.ocr,
                     "kind": r.kind,
                     "printed": r.printed,
                     "unit": r.unit,

@@ -96,8 +96,14 @@ fn index(v: &Verification) -> String {
         out.push_str(&format!("- **{}** ({}): {}\n", a.id, a.applies, a.text));
     }
     out.push_str(
-        "\nThe OCR copy of the paper carries no page breaks, so claims are located by equation number and section \
-         (the paper spans journal pp. 319–341); a page number is not given where the text does not allow it.\n",
+        "\nEach claim is located by the line of the OCR copy (`wickens-1965.txt`) where its passage starts, and by the \
+         journal pages it can be on. The OCR copy has no page numbers; it shows a page break only where the text breaks \
+         off mid-sentence (lines listed as `page_breaks` in the ledger, checked against the copy by the ledger's tests), \
+         so a passage after k of those breaks is on p. 319 + k or later, and one before m of them on p. 341 − m or \
+         earlier. The other page breaks fall between paragraphs and are not visible, hence the ranges. Where the \
+         printed statement as entered (a formula in the parser's syntax, a number, an abridged sentence) differs from \
+         the OCR text, the verbatim OCR passage is shown beside it; the tests check that every one occurs in the copy \
+         at its line.\n",
     );
     out.push_str("\n## Deliberately left out\n\nStatements of the paper that are not claims, and why.\n\n");
     for l in &v.ledger.left_out {
@@ -172,7 +178,12 @@ fn topic(v: &Verification, stem: &str, title: &str, claims: &[&ClaimResult]) -> 
     }
     for r in claims {
         out.push_str(&format!("<a id=\"{}\"></a>\n\n### {} — {}\n\n", r.id.to_lowercase(), r.id, r.title));
-        out.push_str(&format!("*Source:* {} · *verdict:* **{}**\n\n", r.source, r.verdict));
+        out.push_str(&format!(
+            "*Source:* {}{} · *verdict:* **{}**\n\n",
+            r.source,
+            r.locator.as_deref().map_or(String::new(), |l| format!(" ({l})")),
+            r.verdict
+        ));
         if !r.assumptions.is_empty() {
             out.push_str(&format!(
                 "*Rests on:* {} (see the [assumptions](README.md#assumptions))\n\n",
@@ -184,6 +195,12 @@ fn topic(v: &Verification, stem: &str, title: &str, claims: &[&ClaimResult]) -> 
             r.printed,
             r.unit.as_deref().map_or(String::new(), |u| format!(" {u}"))
         ));
+        if let Some(ocr) = &r.ocr {
+            out.push_str(&format!(
+                "*OCR (verbatim):* `{}`\n\n",
+                ocr.replace('`', "'").split_whitespace().collect::<Vec<_>>().join(" ")
+            ));
+        }
         if let Some(reading) = &r.reading {
             out.push_str(&format!("*OCR and reading:* {reading}\n\n"));
         }

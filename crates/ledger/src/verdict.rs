@@ -86,6 +86,10 @@ pub struct ClaimResult {
     /// Check lines for the report (identity test, numeric test, eigenvalue cross-check).
     #[serde(skip)]
     pub checks: Vec<String>,
+    /// Where the passage stands in the OCR copy and the journal: `OCR line N, journal p. a–b`.
+    pub locator: Option<String>,
+    /// The passage verbatim from the OCR copy, where the printed statement differs from it.
+    pub ocr: Option<String>,
     /// How the OCR text was read where it is ambiguous (kept apart from the verbatim printed text).
     #[serde(skip)]
     pub reading: Option<String>,

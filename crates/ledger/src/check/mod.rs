@@ -145,6 +145,8 @@ impl ClaimResult {
             derived_latex: None,
             printed_latex: None,
             checks: vec![],
+            locator: None,
+            ocr: (!claim.ocr.is_empty()).then(|| claim.ocr.clone()),
             reading: (!claim.reading.is_empty()).then(|| claim.reading.clone()),
             notes: (!claim.note.is_empty()).then(|| claim.note.clone()).into_iter().collect(),
             follows: (!claim.follows.is_empty()).then(|| claim.follows.clone()),
