@@ -327,6 +327,27 @@ fn symmetric(lifted: &mut [BigInt], modulus: &BigInt) {
     }
 }
 
+/// `count` integers of absolute value below `2^(needed_bits − 1)` from their images modulo the
+/// primes of [`primes`]: `images(p, f)` gives the `count` residues modulo `p` (`f` its Montgomery
+/// arithmetic), and they are lifted by Garner's step until the primes' product exceeds
+/// `2^needed_bits`, then mapped to the symmetric range.
+fn lift_by_crt(count: usize, needed_bits: f64, mut images: impl FnMut(u64, &Montgomery) -> Vec<u64>) -> Vec<BigInt> {
+    let mut lifted: Vec<BigInt> = vec![BigInt::zero(); count];
+    let mut modulus = BigInt::one();
+    let mut modulus_bits = 0.0;
+    for p in primes() {
+        if modulus_bits > needed_bits {
+            break;
+        }
+        let f = Montgomery::new(p);
+        garner(&mut lifted, &images(p, &f), &modulus, p);
+        modulus *= BigInt::from(p);
+        modulus_bits += (p as f64).log2();
+    }
+    symmetric(&mut lifted, &modulus);
+    lifted
+}
+
 /// log₂ of Hadamard's bound `Π_rows ‖(‖a_ij‖₁)_j‖₂` on `|det|` over the torus, from above, for a
 /// matrix whose entries have the coefficient ℓ₁ norms `l1[i][j]` (`None` for a zero entry).
 fn hadamard_bits(l1: &[Vec<Option<BigUint>>]) -> f64 {
@@ -372,14 +393,7 @@ pub fn determinant_in_two_variables(entries: &[Vec<Vec<BivariateTerm>>]) -> Vec<
         .collect();
     let needed_bits = hadamard_bits(&l1) + 2.0;
     let (ps, pw) = (ds + 1, dw + 1);
-    let mut lifted: Vec<BigInt> = vec![BigInt::zero(); ps * pw];
-    let mut modulus = BigInt::one();
-    let mut modulus_bits = 0.0;
-    for p in primes() {
-        if modulus_bits > needed_bits {
-            break;
-        }
-        let f = Montgomery::new(p);
+    let lifted = lift_by_crt(ps * pw, needed_bits, |p, f| {
         let reduced: Vec<Vec<Vec<(usize, usize, u64)>>> = entries
             .iter()
             .map(|row| {
@@ -415,7 +429,7 @@ pub fn determinant_in_two_variables(entries: &[Vec<Vec<BivariateTerm>>]) -> Vec<
                                 .collect()
                         })
                         .collect();
-                    f.leave(det_mod(&mut a, &f))
+                    f.leave(det_mod(&mut a, f))
                 })
                 .collect();
             by_w.push(interpolate_mod(&values, p));
@@ -426,11 +440,8 @@ pub fn determinant_in_two_variables(entries: &[Vec<Vec<BivariateTerm>>]) -> Vec<
             let column: Vec<u64> = by_w.iter().map(|v| v[k]).collect();
             residues.extend(interpolate_mod(&column, p));
         }
-        garner(&mut lifted, &residues, &modulus, p);
-        modulus *= BigInt::from(p);
-        modulus_bits += (p as f64).log2();
-    }
-    symmetric(&mut lifted, &modulus);
+        residues
+    });
     let mut out: Vec<IntPoly> = lifted.chunks(pw).map(|c| IntPoly::new(c.to_vec())).collect();
     while out.last().is_some_and(IntPoly::is_zero) {
         out.pop();
@@ -470,14 +481,7 @@ pub fn last_hurwitz_minor(coefficients: &[IntPoly]) -> IntPoly {
     let bound_bits = hadamard_bits(&l1);
     let needed_bits = bound_bits + 2.0;
     let points = degree_bound + 1;
-    let mut lifted: Vec<BigInt> = vec![BigInt::zero(); points];
-    let mut modulus = BigInt::one();
-    let mut modulus_bits = 0.0;
-    for p in primes() {
-        if modulus_bits > needed_bits {
-            break;
-        }
-        let f = Montgomery::new(p);
+    let lifted = lift_by_crt(points, needed_bits, |p, f| {
         let reduced: Vec<Vec<u64>> =
             coefficients.iter().map(|c| c.coefficients().iter().map(|x| f.enter(residue(x, p))).collect()).collect();
         let mut values = Vec::with_capacity(points);
@@ -486,7 +490,7 @@ pub fn last_hurwitz_minor(coefficients: &[IntPoly]) -> IntPoly {
             // a[k] = coefficient of s^{n−k} at w.
             let a: Vec<u64> =
                 (0..=n).map(|k| reduced[n - k].iter().rev().fold(0u64, |acc, &c| f.add(f.mul(acc, wf), c))).collect();
-            let value = last_minor_by_routh(&a, &f).unwrap_or_else(|| {
+            let value = last_minor_by_routh(&a, f).unwrap_or_else(|| {
                 let mut h: Vec<Vec<u64>> = (0..m)
                     .map(|i| {
                         (0..m)
@@ -497,15 +501,12 @@ pub fn last_hurwitz_minor(coefficients: &[IntPoly]) -> IntPoly {
                             .collect()
                     })
                     .collect();
-                det_mod(&mut h, &f)
+                det_mod(&mut h, f)
             });
             values.push(f.leave(value));
         }
-        garner(&mut lifted, &interpolate_mod(&values, p), &modulus, p);
-        modulus *= BigInt::from(p);
-        modulus_bits += (p as f64).log2();
-    }
-    symmetric(&mut lifted, &modulus);
+        interpolate_mod(&values, p)
+    });
     IntPoly::new(lifted)
 }
 
