@@ -41,10 +41,6 @@ fn rf(p: &Poly) -> RatFunc {
     RatFunc::from_poly(p.clone())
 }
 
-fn err(what: &str, e: algebra::AlgebraError) -> ModelError {
-    ModelError::Algebra(what.to_owned(), e)
-}
-
 pub use raildyn::asymptotics::{leading_order, low_speed_damping_sq};
 
 /// `(Re, Im)` of a polynomial in `s` at `s = iν` (ν a real symbol).
@@ -82,12 +78,12 @@ fn kinematic(grouped: &Matrix<Poly>, keep_damping: bool) -> Matrix<Poly> {
 /// `ν²` of the single oscillatory constituent of a kinematic system `det = c₂s² + c₀`.
 fn kinematic_nu_sq(m: &Matrix<Poly>) -> Result<RatFunc, ModelError> {
     let s = var(names::S);
-    let det = m.det().map_err(|e| err("kinematic determinant", e))?;
+    let det = m.det().map_err(ModelError::in_step("kinematic determinant"))?;
     let c = det.coefficients_in(s);
     if c.len() != 3 || !c[1].is_zero() {
         return Err(ModelError::Form(format!("kinematic determinant is not c2 s^2 + c0: {det}")));
     }
-    rf(&c[0]).checked_div(&rf(&c[2])).map_err(|e| err("kinematic frequency", e))
+    rf(&c[0]).checked_div(&rf(&c[2])).map_err(ModelError::in_step("kinematic frequency"))
 }
 
 impl Symbolic {
@@ -144,8 +140,8 @@ impl Symbolic {
             };
             let grouped = model.grouped.clone();
             let g0 = undamped(&grouped);
-            let char_damped = grouped.det().map_err(|e| err("characteristic polynomial", e))?;
-            let char0 = g0.det().map_err(|e| err("characteristic polynomial", e))?;
+            let char_damped = grouped.det().map_err(ModelError::in_step("characteristic polynomial"))?;
+            let char0 = g0.det().map_err(ModelError::in_step("characteristic polynomial"))?;
             let kin = kinematic(&grouped, false);
             let kin_damped = kinematic(&grouped, true);
             let large = [var("mu"), var("mu_p"), var("mubar")];
@@ -161,7 +157,7 @@ impl Symbolic {
             };
             let kin_ratio = even_powers_replaced(&modulus_sq(kin.get(0, 0)), nu, &nu_kin)?
                 .checked_div(&even_powers_replaced(&modulus_sq(kin.get(0, 1)), nu, &nu_kin)?)
-                .map_err(|e| err("kinematic amplitude ratio", e))?;
+                .map_err(ModelError::in_step("kinematic amplitude ratio"))?;
             self.put(&format!("{prefix}.kinematic_amplitude_ratio_sq"), kin_ratio);
             self.entries.insert(format!("{prefix}.G"), Derived::Matrix(grouped.clone()));
             self.entries.insert(format!("{prefix}.G_undamped"), Derived::Matrix(g0.clone()));
@@ -184,15 +180,16 @@ impl Symbolic {
                 self.put(&format!("{prefix}.large_root_factor"), large_factor);
                 let p2_sq = &pk[2] * &pk[2];
                 let two_p2_sq = &p2_sq * &RatFunc::constant(Rational::integer(2));
-                let eta3 =
-                    (&(&pk[2] * &pk[1]) - &(&pk[3] * &pk[0])).checked_div(&two_p2_sq).map_err(|e| err("η₃", e))?;
+                let eta3 = (&(&pk[2] * &pk[1]) - &(&pk[3] * &pk[0]))
+                    .checked_div(&two_p2_sq)
+                    .map_err(ModelError::in_step("η₃"))?;
                 self.put(&format!("{prefix}.eta3"), eta3);
-                let freq = pk[0].checked_div(&pk[2]).map_err(|e| err("ν₃²", e))?;
+                let freq = pk[0].checked_div(&pk[2]).map_err(ModelError::in_step("ν₃²"))?;
                 self.put(&format!("{prefix}.nu3_sq"), freq);
             }
             self.put(&format!("{prefix}.delta3"), rf(&cp.hurwitz[2]));
             self.put(&format!("{prefix}.vc_sq"), cp.speed_sq.clone());
-            self.put(&format!("{prefix}.wc_sq"), cp.speed_sq.recip().map_err(|e| err("w_c²", e))?);
+            self.put(&format!("{prefix}.wc_sq"), cp.speed_sq.recip().map_err(ModelError::in_step("w_c²"))?);
             self.put(&format!("{prefix}.nuc_sq"), cp.frequency_sq.clone());
             self.put(&format!("{prefix}.v0_sq"), v0_sq.clone());
             self.put(&format!("{prefix}.low_speed_damping_sq"), low);
@@ -200,22 +197,22 @@ impl Symbolic {
             self.put(&format!("{prefix}.kinematic_damped_nu_sq"), nu_kin_damped);
             // Kinematic circular frequency in physical terms: ω² = ν² (V₀/l)², with w = V₀/V.
             let (v0, l, v) = (rf(&Poly::symbol("V0")), rf(&Poly::symbol("l")), rf(&Poly::symbol("V")));
-            let w_value = v0.checked_div(&v).map_err(|e| err("ω", e))?;
-            let omega_sq = (&nu_kin * &(&v0 * &v0)).checked_div(&(&l * &l)).map_err(|e| err("ω", e))?;
-            let omega_sq = omega_sq.substitute(w, &w_value).map_err(|e| err("ω", e))?;
+            let w_value = v0.checked_div(&v).map_err(ModelError::in_step("ω"))?;
+            let omega_sq = (&nu_kin * &(&v0 * &v0)).checked_div(&(&l * &l)).map_err(ModelError::in_step("ω"))?;
+            let omega_sq = omega_sq.substitute(w, &w_value).map_err(ModelError::in_step("ω"))?;
             self.put(&format!("{prefix}.kinematic_omega_sq"), model.groups_to_physical(&omega_sq)?);
             // Dimensional approximate critical speed squared, V₀² v₀² (eq. 34).
             let dimensional = &v0_sq * &(&v0 * &v0);
             self.put(&format!("{prefix}.vcrit_dimensional_sq"), model.groups_to_physical(&dimensional)?);
             // Damped model: frequency at the boundary p₁/p₃, and the critical conicity (Δ₃ linear in α).
-            let hd = algebra::Hurwitz::new(&char_damped, s).map_err(|e| err("Hurwitz", e))?;
-            let nuc_damped = rf(&hd.p(1)).checked_div(&rf(&hd.p(3))).map_err(|e| err("ν_c²", e))?;
+            let hd = algebra::Hurwitz::new(&char_damped, s).map_err(ModelError::in_step("Hurwitz"))?;
+            let nuc_damped = rf(&hd.p(1)).checked_div(&rf(&hd.p(3))).map_err(ModelError::in_step("ν_c²"))?;
             self.put(&format!("{prefix}.damped.nuc_sq"), nuc_damped);
-            let d3 = hd.determinants().map_err(|e| err("Hurwitz", e))?[2].clone();
+            let d3 = hd.determinants().map_err(ModelError::in_step("Hurwitz"))?[2].clone();
             let alpha = var("alpha");
             let c = d3.coefficients_in(alpha);
             if c.len() == 2 {
-                let alpha_c = (-&rf(&c[0])).checked_div(&rf(&c[1])).map_err(|e| err("α_c", e))?;
+                let alpha_c = (-&rf(&c[0])).checked_div(&rf(&c[1])).map_err(ModelError::in_step("α_c"))?;
                 self.put(&format!("{prefix}.damped.alpha_c"), alpha_c);
             }
             // Stable at all speeds when Δ₃ = w^k (c₁ w² + c₀) has no root w² > 0: the condition c₀ > 0.
@@ -231,18 +228,21 @@ impl Symbolic {
             let nu = var("nu");
             let (re22, im22) = at_imaginary(g0.get(1, 1), nu);
             let g21 = rf(g0.get(1, 0));
-            let re = (-&rf(&re22)).checked_div(&g21).map_err(|e| err("mode", e))?;
-            let im = (-&rf(&im22)).checked_div(&g21).map_err(|e| err("mode", e))?;
+            let re = (-&rf(&re22)).checked_div(&g21).map_err(ModelError::in_step("mode"))?;
+            let im = (-&rf(&im22)).checked_div(&g21).map_err(ModelError::in_step("mode"))?;
             let modulus_sq = &(&re * &re) + &(&im * &im);
             self.put(&format!("{prefix}.phi_ratio_re"), re.clone());
             self.put(&format!("{prefix}.phi_ratio_im"), im.clone());
-            self.put(&format!("{prefix}.tan_theta"), im.checked_div(&re).map_err(|e| err("θ", e))?);
-            self.put(&format!("{prefix}.amplitude_ratio_sq"), modulus_sq.recip().map_err(|e| err("a₂/a₁", e))?);
+            self.put(&format!("{prefix}.tan_theta"), im.checked_div(&re).map_err(ModelError::in_step("θ"))?);
+            self.put(
+                &format!("{prefix}.amplitude_ratio_sq"),
+                modulus_sq.recip().map_err(ModelError::in_step("a₂/a₁"))?,
+            );
             // Lateral natural frequency: entry (1,1) without creep and damping, c₀/c₂.
             let lateral = kinematic_free_entry(g0.get(0, 0));
             let cs = lateral.coefficients_in(s);
             if cs.len() == 3 {
-                let nat = rf(&cs[0]).checked_div(&rf(&cs[2])).map_err(|e| err("natural frequency", e))?;
+                let nat = rf(&cs[0]).checked_div(&rf(&cs[2])).map_err(ModelError::in_step("natural frequency"))?;
                 self.put(&format!("{prefix}.lateral_natural_nu_sq"), nat);
             }
         }
@@ -262,23 +262,23 @@ impl Symbolic {
         let sym = |n: &str| rf(&Poly::symbol(n));
         let half = RatFunc::constant(Rational::HALF);
         let (l, v0, mass) = (sym("l"), sym("V0"), sym("m"));
-        let w_speed = v0.checked_div(&sym("w")).map_err(|e| err("energies", e))?;
+        let w_speed = v0.checked_div(&sym("w")).map_err(ModelError::in_step("energies"))?;
         let substitutions = [
             ("q1", &l * &sym("phi1")),
             ("q2", sym("phi2")),
             ("q1d", &v0 * &sym("phi1d")),
-            ("q2d", (&v0 * &sym("phi2d")).checked_div(&l).map_err(|e| err("energies", e))?),
+            ("q2d", (&v0 * &sym("phi2d")).checked_div(&l).map_err(ModelError::in_step("energies"))?),
             ("V", w_speed),
         ];
         let nondim = |e: &RatFunc, scale: &RatFunc| -> Result<RatFunc, ModelError> {
             let mut e = e.clone();
             for (name, value) in &substitutions {
-                e = e.substitute(var(name), value).map_err(|x| err("energies", x))?;
+                e = e.substitute(var(name), value).map_err(ModelError::in_step("energies"))?;
             }
-            e.checked_div(scale).map_err(|x| err("energies", x))
+            e.checked_div(scale).map_err(ModelError::in_step("energies"))
         };
         let energy_scale = &mass * &(&v0 * &v0);
-        let power_scale = (&energy_scale * &v0).checked_div(&l).map_err(|e| err("energies", e))?;
+        let power_scale = (&energy_scale * &v0).checked_div(&l).map_err(ModelError::in_step("energies"))?;
         let potential = &v_susp + &(&half * &(&stiffness * &(&sym("q1") * &sym("q1"))));
         let mut dissipation_rate = RatFunc::zero();
         for wheel in ["A", "B"] {
@@ -304,7 +304,7 @@ impl Symbolic {
             let radius = &sym("r0") + &result(&format!("r_{wheel} - r0"))?;
             torque = &torque + &(&fx * &radius);
         }
-        let force_scale = energy_scale.checked_div(&l).map_err(|e| err("energies", e))?;
+        let force_scale = energy_scale.checked_div(&l).map_err(ModelError::in_step("energies"))?;
         self.put("energy.P", nondim(&force, &force_scale)?);
         self.put("energy.M", nondim(&torque, &energy_scale)?);
         Ok(())
@@ -353,7 +353,7 @@ fn even_powers_replaced(p: &Poly, nu: Var, value: &RatFunc) -> Result<RatFunc, M
         if k % 2 == 1 {
             return Err(ModelError::Form(format!("odd power of {} in {p}", nu.name())));
         }
-        let power = value.pow((k / 2) as i32).map_err(|e| err("even powers", e))?;
+        let power = value.pow((k / 2) as i32).map_err(ModelError::in_step("even powers"))?;
         out = &out + &(&rf(c) * &power);
     }
     Ok(out)

@@ -10,27 +10,16 @@ use crate::ModelError;
 use crate::model::names;
 use algebra::{Poly, RatFunc, Rational, Var};
 
-fn var(name: &str) -> Var {
-    Var::new(name)
-}
-
-fn rf(p: &Poly) -> RatFunc {
-    RatFunc::from_poly(p.clone())
-}
-
-fn err(what: &str, e: algebra::AlgebraError) -> ModelError {
-    ModelError::Algebra(what.to_owned(), e)
-}
-
 /// The leading-order part of `e` as the listed symbols grow without bound:
 /// substitute `x → x/t` and keep the lowest power of `t` in numerator and denominator.
 pub fn leading_order(e: &RatFunc, large: &[Var]) -> Result<(RatFunc, i64), ModelError> {
-    let t = var("t_order");
-    let inv_t = RatFunc::one().checked_div(&rf(&Poly::var(t))).map_err(|e| err("leading order", e))?;
+    let t = Var::new("t_order");
+    let inv_t =
+        RatFunc::one().checked_div(&RatFunc::from_poly(Poly::var(t))).map_err(ModelError::in_step("leading order"))?;
     let mut x = e.clone();
     for v in large {
-        let scaled = &rf(&Poly::var(*v)) * &inv_t;
-        x = x.substitute(*v, &scaled).map_err(|e| err("leading order", e))?;
+        let scaled = &RatFunc::from_poly(Poly::var(*v)) * &inv_t;
+        x = x.substitute(*v, &scaled).map_err(ModelError::in_step("leading order"))?;
     }
     let lowest = |p: &Poly| -> (Poly, i64) {
         let k = p.terms().iter().map(|t_| t_.0.exponent(t)).min().unwrap_or(0);
@@ -39,16 +28,16 @@ pub fn leading_order(e: &RatFunc, large: &[Var]) -> Result<(RatFunc, i64), Model
     let (n, kn) = lowest(x.numer());
     let den = x.denom();
     let (d, kd) = lowest(&den);
-    Ok((RatFunc::new(n, d).map_err(|e| err("leading order", e))?, kn - kd))
+    Ok((RatFunc::new(n, d).map_err(ModelError::in_step("leading order"))?, kn - kd))
 }
 
 /// The damping factor (ratio `−Re λ/|λ|`) of the oscillatory root as `v → 0`, squared:
 /// with `s = x/w`, the leading order in `w` of the characteristic polynomial is a
 /// quadratic `a x² + b x + c`, whose damping factor is `b/(2√(ac))`.
 pub fn low_speed_damping_sq(characteristic: &Poly) -> Result<RatFunc, ModelError> {
-    let (s, w, x) = (var(names::S), var(names::W_INV_SPEED), var("x_slow"));
+    let (s, w, x) = (Var::new(names::S), Var::new(names::W_INV_SPEED), Var::new("x_slow"));
     // s = x·v: substitute and collect the highest power of w·… by the lowest power of v.
-    let v = var("v_slow");
+    let v = Var::new("v_slow");
     let substituted = characteristic.substitute(s, &(&Poly::var(x) * &Poly::var(v)));
     // w = 1/v: multiply by v^k with k = max degree in w.
     let k = characteristic.degree_in(w).unwrap_or(0);
@@ -65,5 +54,5 @@ pub fn low_speed_damping_sq(characteristic: &Poly) -> Result<RatFunc, ModelError
     let (c, b, a) = (&coefficients[0], &coefficients[1], &coefficients[2]);
     let num = b * b;
     let den = &(a * c).scale(&Rational::integer(4));
-    RatFunc::new(num, den.clone()).map_err(|e| err("low-speed damping", e))
+    RatFunc::new(num, den.clone()).map_err(ModelError::in_step("low-speed damping"))
 }

@@ -55,6 +55,13 @@ pub enum ModelError {
     Form(String),
 }
 
+impl ModelError {
+    /// For `map_err`: an algebra operation failed in the named derivation step.
+    pub fn in_step(step: &str) -> impl Fn(AlgebraError) -> ModelError + '_ {
+        move |e| ModelError::Algebra(step.to_owned(), e)
+    }
+}
+
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

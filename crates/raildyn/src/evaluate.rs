@@ -51,16 +51,15 @@ pub fn physical_bindings(spec: &VehicleSpec) -> Bindings {
 pub fn evaluate(e: &RatFunc, bindings: &Bindings) -> Result<f64, ModelError> {
     let lookup = |v: Var| bindings.get(v.name()).copied();
     if bindings.contains_key("R") || !e.variables().iter().any(|v| v.name() == "R") {
-        return e.eval_f64(&lookup).map_err(|err| ModelError::Algebra("evaluate".into(), err));
+        return e.eval_f64(&lookup).map_err(ModelError::in_step("evaluate"));
     }
     let kappa = Var::new("kappa_R");
     let inverse = RatFunc::from_poly(Poly::int(1))
         .checked_div(&RatFunc::from_poly(Poly::var(kappa)))
-        .map_err(|err| ModelError::Algebra("coned limit".into(), err))?;
-    let in_curvature =
-        e.substitute(Var::new("R"), &inverse).map_err(|err| ModelError::Algebra("coned limit".into(), err))?;
+        .map_err(ModelError::in_step("coned limit"))?;
+    let in_curvature = e.substitute(Var::new("R"), &inverse).map_err(ModelError::in_step("coned limit"))?;
     let at_zero = |v: Var| if v == kappa { Some(0.0) } else { lookup(v) };
-    in_curvature.eval_f64(&at_zero).map_err(|err| ModelError::Algebra("coned limit (R = ∞)".into(), err))
+    in_curvature.eval_f64(&at_zero).map_err(ModelError::in_step("coned limit (R = ∞)"))
 }
 
 /// Every group of `model` evaluated for the vehicle, together with the physical bindings.

@@ -100,7 +100,7 @@ pub fn critical_speed_from_eigenvalues(
 
 /// The model's group symbols replaced by numbers, for speed-dependent checks.
 pub fn evaluate_in_groups(e: &RatFunc, bindings: &Bindings) -> Result<f64, ModelError> {
-    e.eval_f64(&|v: Var| bindings.get(v.name()).copied()).map_err(|err| ModelError::Algebra("evaluate".into(), err))
+    e.eval_f64(&|v: Var| bindings.get(v.name()).copied()).map_err(ModelError::in_step("evaluate"))
 }
 
 /// Convenience: the exact critical point of a model with its dampings removed.

@@ -147,13 +147,13 @@ pub fn exact_decimal(x: f64) -> Option<Rational> {
 fn evaluate_exact(e: &RatFunc, bindings: &BTreeMap<String, Rational>) -> Result<Rational, ModelError> {
     let lookup = |v: Var| bindings.get(v.name()).cloned();
     if bindings.contains_key("R") || !e.variables().iter().any(|v| v.name() == "R") {
-        return e.eval(&lookup).map_err(|err| ModelError::Algebra("evaluate".into(), err));
+        return e.eval(&lookup).map_err(ModelError::in_step("evaluate"));
     }
     let kappa = Var::new("kappa_R");
     let inverse = in_step("coned limit", RatFunc::one().checked_div(&RatFunc::from_poly(Poly::var(kappa))))?;
     let in_curvature = in_step("coned limit", e.substitute(Var::new("R"), &inverse))?;
     let at_zero = |v: Var| if v == kappa { Some(Rational::ZERO) } else { lookup(v) };
-    in_curvature.eval(&at_zero).map_err(|err| ModelError::Algebra("coned limit (R = ∞)".into(), err))
+    in_curvature.eval(&at_zero).map_err(ModelError::in_step("coned limit (R = ∞)"))
 }
 
 /// `M`, `C(V) = Σ_j C_j V^{−j}`, `K(V) = Σ_j K_j V^{−j}` in exact rationals (file units).
