@@ -7,42 +7,15 @@
 //! Run with `cargo bench -p algebra`; measurement times are kept short so the
 //! whole run takes a minute or two.
 
-use algebra::{Matrix, Poly, PolyMatrix, Rational};
+use algebra::{Matrix, PolyMatrix};
 use criterion::{BenchmarkId, Criterion, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
 
-/// The `2N × 2N` matrix of a chain of `n` Wickens wheelsets.
-///
-/// Identical in shape to `chain_matrix` in `tests/common/mod.rs` (a bench
-/// cannot import test modules): block `i` is
-/// `[[s^2 + mup_i*w*s + e2_i, -mup_i], [mu_i*alpha_i, j_i*s^2 + mu_i*w*s + e1_i]]`
-/// with `s` and `w` shared, and wheelsets `i`, `i + 1` coupled by `kc_i` at
-/// `(2i, 2i)`, `(2i + 2, 2i + 2)` (plus) and `(2i, 2i + 2)`, `(2i + 2, 2i)` (minus).
-fn chain_matrix(n: usize) -> PolyMatrix {
-    let s = Poly::symbol("s");
-    let w = Poly::symbol("w");
-    let s2 = s.pow(2);
-    let mut m = PolyMatrix::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        let sym = |base: &str| Poly::symbol(&format!("{base}_{i}"));
-        let (mup, e2, mu, alpha, j, e1) = (sym("mup"), sym("e2"), sym("mu"), sym("alpha"), sym("j"), sym("e1"));
-        let (r, c) = (2 * i, 2 * i + 1);
-        m.set(r, r, &(&s2 + &(&(&mup * &w) * &s)) + &e2);
-        m.set(r, c, -&mup);
-        m.set(c, r, &mu * &alpha);
-        m.set(c, c, &(&(&j * &s2) + &(&(&mu * &w) * &s)) + &e1);
-    }
-    for i in 0..n.saturating_sub(1) {
-        let kc = Poly::symbol(&format!("kc_{i}"));
-        let (a, b) = (2 * i, 2 * i + 2);
-        for (r, c, sign) in [(a, a, 1), (b, b, 1), (a, b, -1), (b, a, -1)] {
-            let entry = m.get(r, c) + &kc.scale(&Rational::integer(sign));
-            m.set(r, c, entry);
-        }
-    }
-    m
-}
+// The matrix the integration tests use, from the same file (a bench cannot name the test crate).
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::chain_matrix;
 
 fn determinants(c: &mut Criterion) {
     let matrices: Vec<(usize, PolyMatrix)> = (1..=4).map(|n| (n, chain_matrix(n))).collect();

@@ -17,8 +17,7 @@ use algebra::{Poly, PolyMatrix};
 /// `kc_i`: `+kc_i` at `(2i, 2i)` and `(2i + 2, 2i + 2)`, `−kc_i` at
 /// `(2i, 2i + 2)` and `(2i + 2, 2i)`.
 ///
-/// The benchmark `benches/determinant.rs` has an identical copy (benches
-/// cannot import test modules).
+/// The benchmark `benches/determinant.rs` includes this file by path.
 pub fn chain_matrix(n: usize) -> PolyMatrix {
     let s = Poly::symbol("s");
     let w = Poly::symbol("w");
