@@ -20,6 +20,12 @@
 //! `K − E = K (m/2 + T)` and `E − g²K = K (m/2 − T)` with the tail
 //! `T = Σₙ≥₁ 2ⁿ⁻¹ cₙ²`, where `c₁ = m / (2(1 + g))` is computed without
 //! forming `1 − g`.
+//!
+//! The tail itself, scaled as `τ = T/m²` (finite at the circle, `τ → 1/16`), is
+//! returned too: Vermeulen and Johnson's creep functions ([`crate::johnson`])
+//! need the second differences `(K − E − (E − g²K))/m² = 2Kτ`, which vanish like
+//! `m²` and would lose all their digits if formed from `K − E` and `E − g²K`.
+//! It is summed from `ĉₙ = cₙ/m` (`ĉ₁ = 1/(2(1 + g))`, `ĉₙ₊₁ = ĉₙ cₙ/(4aₙ₊₁)`).
 
 /// The complete elliptic integrals for one complementary modulus `g`, and the
 /// two differences Hertz's equations need.
@@ -35,6 +41,9 @@ pub struct EllipticIntegrals {
     pub e_minus_g2k: f64,
     /// The parameter m = 1 − g².
     pub m: f64,
+    /// τ = T/m² with the AGM tail T = Σₙ≥₁ 2ⁿ⁻¹ cₙ², so that
+    /// `K − E = K (m/2 + τm²)` and `E − g²K = K (m/2 − τm²)`; 1/16 at the circle.
+    pub tail_over_m2: f64,
 }
 
 /// K, E and the Hertz differences for the complementary modulus `g ∈ (0, 1]`
@@ -50,24 +59,29 @@ pub fn complete_elliptic(g: f64) -> Option<EllipticIntegrals> {
     // c₁ = (a₀ − b₀)/2 = (1 − g)/2 = m / (2(1 + g)).
     let mut c = m / (2.0 * (1.0 + g));
     let mut tail = 0.0; // Σ_{n≥1} 2^{n−1} c_n²
+    let mut c_over_m = 1.0 / (2.0 * (1.0 + g)); // ĉ_n = c_n / m
+    let mut tail_over_m2 = 0.0; // Σ_{n≥1} 2^{n−1} ĉ_n²
     let mut weight = 1.0; // 2^{n−1}
     for _ in 0..64 {
         let a_next = 0.5 * (a + b);
         let b_next = (a * b).sqrt();
         // c currently holds c_{n+1} = (a_n − b_n)/2 for the step just taken.
         tail += weight * c * c;
+        tail_over_m2 += weight * c_over_m * c_over_m;
         weight *= 2.0;
         a = a_next;
         b = b_next;
         if c <= f64::EPSILON * a {
             break;
         }
-        c = c * c / (4.0 * (0.5 * (a + b)));
+        let four_a_next = 4.0 * (0.5 * (a + b));
+        c_over_m *= c / four_a_next;
+        c = c * c / four_a_next;
     }
     let k = std::f64::consts::PI / (2.0 * a);
     let k_minus_e = k * (0.5 * m + tail);
     let e_minus_g2k = k * (0.5 * m - tail);
-    Some(EllipticIntegrals { k, e: k - k_minus_e, k_minus_e, e_minus_g2k, m })
+    Some(EllipticIntegrals { k, e: k - k_minus_e, k_minus_e, e_minus_g2k, m, tail_over_m2 })
 }
 
 #[cfg(test)]
@@ -131,6 +145,20 @@ mod tests {
         let series2 = PI / 4.0 * m * (1.0 + m / 8.0);
         assert!((r.k_minus_e - series1).abs() < 1e-14 * series1);
         assert!((r.e_minus_g2k - series2).abs() < 1e-14 * series2);
+    }
+
+    #[test]
+    fn scaled_tail_matches_the_differences_and_its_circle_limit() {
+        // Where m is not small, τ = (K − E − (E − g²K)) / (2K m²) from the differences.
+        for &g in &[0.9_f64, 0.5, 0.2, 0.01] {
+            let r = complete_elliptic(g).unwrap();
+            let from_differences = (r.k_minus_e - r.e_minus_g2k) / (2.0 * r.k * r.m * r.m);
+            assert!((r.tail_over_m2 - from_differences).abs() < 1e-13, "g={g}");
+        }
+        // Series: τ = 1/16 + m/32 + O(m²) (from T = Σ 2ⁿ⁻¹ cₙ², c₁ = m/(2(1 + g))).
+        assert_eq!(complete_elliptic(1.0).unwrap().tail_over_m2, 1.0 / 16.0);
+        let r = complete_elliptic(1.0 - 1e-6).unwrap();
+        assert!((r.tail_over_m2 - (1.0 / 16.0 + r.m / 32.0)).abs() < 1e-11);
     }
 
     #[test]

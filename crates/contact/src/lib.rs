@@ -28,8 +28,9 @@
 //! linear theory: complete adhesion).
 //!
 //! See [`hertz`] for the equations solved and [`kalker`] for the coefficient
-//! table, its source and its interpolation; [`johnson`] derives Johnson's
-//! approximate circular-contact coefficients for comparison.
+//! table, its source and its interpolation; [`johnson`] derives Vermeulen and
+//! Johnson's approximate coefficients (any a/b, in closed form with complete
+//! elliptic integrals) for comparison.
 
 pub mod elliptic;
 pub mod hertz;
