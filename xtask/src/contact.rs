@@ -1,5 +1,6 @@
 //! `cargo xtask contact FILE.toml [--json OUT]`: Hertz's ellipse and Kalker's
-//! creep coefficients for one wheel–rail contact described in a small TOML file.
+//! creep coefficients for one wheel–rail contact described in a small TOML file,
+//! with Vermeulen and Johnson's approximate coefficients beside them for comparison.
 //!
 //! File keys (all required unless noted), in the file's unit system:
 //!
@@ -40,6 +41,12 @@ const KEYS: [&str; 9] = [
 const KALKER_SOURCE: &str = "Kalker (1990), Three-dimensional elastic bodies in rolling contact, Table E.3, \
      as transcribed in CONTACT (Vollebregt & Kalker, m_hertz::linrol); linear in a/b (or b/a), linear in 1/C \
      between nu = 0, 0.25, 0.5";
+
+/// What the comparison coefficients are (for the report).
+const VERMEULEN_JOHNSON_SOURCE: &str = "Vermeulen & Johnson (1964), J. Appl. Mech. 31, 338-340: their assumption \
+     (adhesion ellipse similar to the contact, at its leading edge), small-creep limit derived in \
+     crates/contact/src/johnson.rs; f11 = pi a b G / Phi, f22 = pi a b G / psi1; an approximation, Kalker's \
+     theory is the reference";
 
 /// A parsed contact file.
 struct ContactFile {
@@ -198,6 +205,17 @@ pub fn run(file: &Path, json: Option<&Path>) -> Result<bool, String> {
     println!("  f22 (lateral)              {} {force}", sig(s.creep.f22));
     println!("  f23 (lateral/spin)         {} {moment}", sig(s.creep.f23));
     println!("  f33 (spin)                 not available: Kalker's C33 column is not in the cited table");
+    // For comparison: Vermeulen and Johnson's approximate theory on the same ellipse.
+    let vj = ::contact::johnson::creep_functions(h.ratio(), s.poisson_ratio).map_err(|e| format!("{name}: {e}"))?;
+    let vj_scale = std::f64::consts::PI * h.semi_axis_a * h.semi_axis_b * s.shear_modulus;
+    let (vj_f11, vj_f22) = (vj_scale / vj.phi, vj_scale / vj.psi);
+    println!(
+        "  Vermeulen-Johnson (approximate, for comparison): Phi = {}, psi1 = {}, f11 = {} {force}, f22 = {} {force}",
+        sigfig::sig(vj.phi, 4),
+        sigfig::sig(vj.psi, 4),
+        sig(vj_f11),
+        sig(vj_f22)
+    );
     if let Some(path) = json {
         let j = serde_json::json!({
             "file": name,
@@ -220,6 +238,9 @@ pub fn run(file: &Path, json: Option<&Path>) -> Result<bool, String> {
             "f23": s.creep.f23,
             "f33": null,
             "f33_reason": "Kalker's C33 column is not in the cited public transcription of the table",
+            "vermeulen_johnson": {
+                "phi": vj.phi, "psi": vj.psi, "f11": vj_f11, "f22": vj_f22, "source": VERMEULEN_JOHNSON_SOURCE,
+            },
         });
         let text = serde_json::to_string_pretty(&j).map_err(|e| e.to_string())?;
         crate::output::write_file(path, &(text + "\n"))?;

@@ -24,7 +24,9 @@ fn example_files_run() {
         let run = xtask(&["contact", file]);
         let stdout = String::from_utf8_lossy(&run.stdout);
         assert!(run.status.success(), "{file}: {}", String::from_utf8_lossy(&run.stderr));
-        for needle in ["semi-axis a", "semi-axis b", "a/b", "maximum pressure", "f11", "f22", "f23", "f33"] {
+        for needle in
+            ["semi-axis a", "semi-axis b", "a/b", "maximum pressure", "f11", "f22", "f23", "f33", "Vermeulen-Johnson"]
+        {
             assert!(stdout.contains(needle), "{file}: {needle} missing in\n{stdout}");
         }
     }
@@ -62,6 +64,13 @@ fn si_equals_imperial() {
         assert!((a - b).abs() <= 1e-12 * b.abs(), "{key}: {a} vs {b}");
     }
     assert!(si["f33"].is_null() && si["kalker"]["source"].as_str().unwrap().contains("Kalker"));
+    // Vermeulen–Johnson's comparison coefficients convert alike, and are stiffer than Kalker's.
+    for key in ["f11", "f22"] {
+        let (a, b) =
+            (imp["vermeulen_johnson"][key].as_f64().unwrap() * LBF, si["vermeulen_johnson"][key].as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-12 * b.abs(), "vermeulen_johnson.{key}: {a} vs {b}");
+        assert!(b > v(&si, key), "vermeulen_johnson.{key}");
+    }
 }
 
 /// Each bad input is refused with the key and the value in the message, a

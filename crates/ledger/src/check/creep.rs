@@ -1,7 +1,7 @@
 //! The paper's section on creep (between eq. (8) and KINEMATIC OSCILLATIONS) and its
 //! later statements on f/f′, each decided by a predicate computed with the `contact`
-//! crate: Hertz's ellipse for the example wheel, Kalker's linear theory, and Johnson's
-//! circular-contact theory derived there. The paper's printed formulas and numbers are
+//! crate: Hertz's ellipse for the example wheel, Kalker's linear theory, and Vermeulen and
+//! Johnson's approximate theory for elliptical contacts derived there (`contact::johnson`). The paper's printed formulas and numbers are
 //! read from the claims (the printed side) and never restated here.
 //!
 //! The example wheel: r₀, R, R′ and the axle load W of the wheelset file, N = W/2 per
@@ -66,6 +66,11 @@ fn printed_value(claim: &Claim, values: &[(&str, f64)]) -> Result<f64, String> {
         .map_err(|e| format!("{}: `{text}`: {e}", claim.id))
 }
 
+/// Vermeulen and Johnson's Φ, ψ₁ at a/b = `ratio`.
+fn vermeulen_johnson(ratio: f64, nu: f64) -> Result<contact::johnson::CreepFunctions, String> {
+    contact::johnson::creep_functions(ratio, nu).map_err(|e| e.to_string())
+}
+
 fn rel(x: f64, reference: f64) -> f64 {
     ((x - reference) / reference).abs()
 }
@@ -115,6 +120,13 @@ fn coefficient_form(ctx: &Context, claim: &Claim, r: &mut ClaimResult) -> Result
     r.checks.push(format!(
         "Kalker's linear theory at the example (N = W/2, ν = {}): a/b = {}, Φ = π/C₁₁ = {}, ψ₁ = π/C₂₂ = {}; a coned tread: a/b = {}, Φ = {}",
         sig(base.wheel.poisson_ratio, 3), sig(ratio, 6), sig(phi, 6), sig(psi, 6), sig(gc, 6), sig(pc, 6)
+    ));
+    // Vermeulen–Johnson's functions are of a/b and ν by construction (contact::johnson).
+    let vj = vermeulen_johnson(ratio, base.wheel.poisson_ratio)?;
+    let vj_coned = vermeulen_johnson(gc, base.wheel.poisson_ratio)?;
+    r.checks.push(format!(
+        "Vermeulen–Johnson's theory (derived in crates/contact, johnson.rs) at the same a/b: Φ = {}, ψ₁ = {}; a coned tread: Φ = {}",
+        sig(vj.phi, 6), sig(vj.psi, 6), sig(vj_coned.phi, 6)
     ));
     r.computed_raw = Some(phi);
     Ok(worst < 1e-12 && rel(pc, phi) > 1e-3)
@@ -177,14 +189,15 @@ fn load_power(ctx: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<bool,
     Ok(rel(q11, 4.0) < 1e-12 && rel(q22, 4.0) < 1e-12)
 }
 
-/// Φ (lateral = false) or ψ₁ (true) of a circular contact: printed against Johnson's theory derived
-/// in `contact::johnson`, and compared with Kalker's exact linear theory.
+/// Φ (lateral = false) or ψ₁ (true) of a circular contact: printed against Vermeulen and Johnson's
+/// elliptical theory derived in `contact::johnson`, at a/b = 1, and compared with Kalker's exact
+/// linear theory.
 fn circular(claim: &Claim, r: &mut ClaimResult, lateral: bool) -> Result<bool, String> {
     let mut worst: f64 = 0.0;
     let mut kalker = Vec::new();
     for nu in [0.0, 0.25, 0.3, 0.5] {
-        let (f, fp) = contact::johnson::circular_creep_coefficients(1.0, 1.0, nu);
-        let derived = PI / if lateral { fp } else { f }; // Φ = πGa²/f with G = a = 1
+        let vj = vermeulen_johnson(1.0, nu)?;
+        let derived = if lateral { vj.psi } else { vj.phi };
         let printed = printed_value(claim, &[("pi", PI), ("sigma", nu)])?;
         worst = worst.max(rel(printed, derived));
         if nu == 0.3 {
@@ -204,8 +217,8 @@ fn circular(claim: &Claim, r: &mut ClaimResult, lateral: bool) -> Result<bool, S
     }
     r.rel_error = Some(worst);
     r.checks.push(format!(
-        "Johnson's theory (adhesion circle tangent at the leading edge; its displacement field checked against Cerruti's solution) gives {} = π(4 − {})/16 = the printed form at σ = 0, 0.25, 0.3, 0.5 to {}",
-        if lateral { "ψ₁" } else { "Φ" }, if lateral { "σ" } else { "3σ" }, super::show_relative(worst)
+        "Vermeulen–Johnson's elliptical theory (adhesion ellipse similar to the contact and touching it at the leading edge; its displacement field checked against Cerruti's solution) at a/b = 1 gives {} equal to the printed form at σ = 0, 0.25, 0.3, 0.5 to {}",
+        if lateral { "ψ₁" } else { "Φ" }, super::show_relative(worst)
     ));
     r.checks.push(format!(
         "against Kalker's exact linear theory (Φ = π/C{} of Kalker 1990, Table E.3, a/b = 1): {}; the approximate theory's coefficient is that much too stiff",
@@ -234,6 +247,26 @@ fn ratio_curve(claim: &Claim) -> Result<(f64, Vec<(f64, f64)>), String> {
     Ok((nu, curve))
 }
 
+/// f/f′ = ψ₁/Φ of Vermeulen and Johnson's theory for a/b = 10⁻⁶ … 10⁶ (it needs no table).
+fn vj_ratio_curve(nu: f64) -> Result<Vec<(f64, f64)>, String> {
+    (0..=1200)
+        .map(|k| {
+            let ratio = 10f64.powf(-6.0 + 12.0 * k as f64 / 1200.0);
+            Ok((ratio, vermeulen_johnson(ratio, nu)?.ratio()))
+        })
+        .collect()
+}
+
+/// The f/f′ of a curve at the a/b nearest `at`.
+fn ratio_at(curve: &[(f64, f64)], at: f64) -> f64 {
+    curve.iter().min_by(|p, q| (p.0 / at).ln().abs().total_cmp(&(q.0 / at).ln().abs())).map_or(f64::NAN, |p| p.1)
+}
+
+/// The a/b at which a decreasing curve first falls below 1.
+fn through_one(curve: &[(f64, f64)]) -> Option<f64> {
+    curve.windows(2).find(|w| w[0].1 >= 1.0 && w[1].1 < 1.0).map(|w| w[1].0)
+}
+
 fn ratio_thin_limit(_: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<bool, String> {
     let (nu, curve) = ratio_curve(claim)?;
     let (at, max) = curve.iter().copied().fold((0.0, f64::MIN), |m, p| if p.1 > m.1 { p } else { m });
@@ -244,16 +277,18 @@ fn ratio_thin_limit(_: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<b
         last.parse().map_err(|_| format!("{}: the printed sentence should end with a number", claim.id))?;
     r.computed_raw = Some(limit);
     r.rel_error = Some(rel(printed, limit));
-    let (j_f, j_fp) = contact::johnson::circular_creep_coefficients(1.0, 1.0, nu);
     r.checks.push(format!(
         "Kalker (ν = {}): f/f′ = C₁₁/C₂₂ over a/b = 0.1 … 10 is largest at the thin end, a/b = {} ({}); the published asymptotes give 1/(1 − ν) = {} as a/b → 0 (1.4 needs ν ≈ 0.29; ν = 0.25 gives 1.33)",
         sig(nu, 3), sig(at, 3), sig(max, 4), sig(limit, 4)
     ));
+    let vj = vj_ratio_curve(nu)?;
+    let vj_decreasing = vj.windows(2).all(|w| w[1].1 < w[0].1);
+    let vj_thin = vj.first().map_or(f64::NAN, |p| p.1);
     r.checks.push(format!(
-        "Vermeulen–Johnson's elliptical theory is not available here; its circular case (Johnson) gives f/f′ = {} at ν = {}",
-        sig(j_f / j_fp, 4), sig(nu, 3)
+        "Vermeulen–Johnson (derived, ν = {}): f/f′ = ψ₁/Φ decreases over the whole range a/b = 10⁻⁶ … 10⁶: {}; it is {} at a/b = 0.1, {} at a/b = 1 and {} at a/b = 10⁻⁶ (its limit Φ → 1 − ν, ψ₁ → 1)",
+        sig(nu, 3), vj_decreasing, sig(ratio_at(&vj, 0.1), 4), sig(ratio_at(&vj, 1.0), 4), sig(vj_thin, 4)
     ));
-    Ok(at <= 0.1 + 1e-12 && (printed - limit).abs() <= 0.05)
+    Ok(at <= 0.1 + 1e-12 && (printed - limit).abs() <= 0.05 && vj_decreasing && (printed - vj_thin).abs() <= 0.05)
 }
 
 fn ratio_long_limit(_: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<bool, String> {
@@ -268,12 +303,25 @@ fn ratio_long_limit(_: &Context, claim: &Claim, r: &mut ClaimResult) -> Result<b
         "Kalker (ν = {}): f/f′ decreases over the whole table: {}; it passes through 1 at a/b ≈ {} and is {} at a/b = 10; the published long-ellipse asymptotes give {} at a/b = 10⁶ and tend to 1 − ν = {}",
         sig(nu, 3), decreasing, crossing.map_or("—".into(), |x| sig(x, 3)), sig(end, 4), sig(c11 / c22, 4), sig(1.0 - nu, 3)
     ));
-    let holds = decreasing && (end - 1.0).abs() < 0.05;
+    let vj = vj_ratio_curve(nu)?;
+    let vj_decreasing = vj.windows(2).all(|w| w[1].1 < w[0].1);
+    let vj_crossing = through_one(&vj);
+    let vj_end = vj.last().map_or(f64::NAN, |p| p.1);
+    let show = |x: Option<f64>| x.map_or("—".into(), |x| sig(x, 3));
+    r.checks.push(format!(
+        "Vermeulen–Johnson (derived, ν = {}): f/f′ decreases over a/b = 10⁻⁶ … 10⁶: {}; it passes through 1 at a/b ≈ {}, is {} at a/b = 3, {} at 5, {} at 10, {} at 100 and {} at 10⁶, tending to 1 − ν = {} (Φ ≈ (b/a) ln(4a/b), ψ₁ ≈ (1 − ν)(b/a) ln(4a/b)) as slowly as 1/ln(a/b)",
+        sig(nu, 3), vj_decreasing, show(vj_crossing), sig(ratio_at(&vj, 3.0), 3), sig(ratio_at(&vj, 5.0), 3),
+        sig(ratio_at(&vj, 10.0), 3), sig(ratio_at(&vj, 100.0), 3), sig(vj_end, 3), sig(1.0 - nu, 3)
+    ));
+    let holds = decreasing && (end - 1.0).abs() < 0.05 && vj_decreasing && (vj_end - 1.0).abs() < 0.05;
     if !holds {
         r.diagnosis = Some(format!(
-            "\"reduced as a/b increases\" holds, \"tends to unity\" does not in Kalker's exact linear theory: f/f′ falls through 1 at a/b ≈ {} and towards 1 − ν = {}; the statement is attributed to Vermeulen and Johnson's approximate theory [24], which is not available here to check",
-            crossing.map_or("—".into(), |x| sig(x, 3)),
-            sig(1.0 - nu, 3)
+            "\"reduced as a/b increases\" holds in both theories, \"tends to unity\" in neither: Kalker's exact linear theory falls through 1 at a/b ≈ {} and Vermeulen and Johnson's own theory (as derived here from their assumption) at a/b ≈ {}, both towards 1 − ν = {}. Hypothesis: the sentence reads the curve of [24] over a short range — Vermeulen–Johnson's f/f′ is {} at a/b = 3 and {} at 5, near unity, and leaves it only logarithmically; the paper [24] was not available to see its plotted range, nor whether its published functions differ from this derivation",
+            show(crossing),
+            show(vj_crossing),
+            sig(1.0 - nu, 3),
+            sig(ratio_at(&vj, 3.0), 3),
+            sig(ratio_at(&vj, 5.0), 3)
         ));
     }
     Ok(holds)
@@ -284,23 +332,19 @@ fn example_coefficients(ctx: &Context, claim: &Claim, r: &mut ClaimResult) -> Re
     let per_wheel = solve(&example_contact(ctx, claim, 1.0)?)?;
     let per_axle = solve(&example_contact(ctx, claim, 2.0)?)?;
     let nu = per_wheel.poisson_ratio;
-    let johnson = |s: &contact::ContactSolution| {
-        // Johnson's circular formulas at the equivalent radius c = √(ab): an approximation, named so.
-        contact::johnson::circular_creep_coefficients(
-            (s.ellipse.semi_axis_a * s.ellipse.semi_axis_b).sqrt(),
-            s.shear_modulus,
-            nu,
-        )
+    // Hertz + Vermeulen–Johnson: the paper's own route (f = GπAB/Φ, f′ = GπAB/ψ₁), on the same ellipse.
+    let vermeulen_johnson = |s: &contact::ContactSolution| {
+        contact::johnson::creep_coefficients(s.ellipse.semi_axis_a, s.ellipse.semi_axis_b, s.shear_modulus, nu)
+            .map_err(|e| e.to_string())
     };
-    let (jf, jfp) = johnson(&per_wheel);
-    let (jf2, jfp2) = johnson(&per_axle);
+    let (jf, jfp) = vermeulen_johnson(&per_wheel)?;
+    let (jf2, jfp2) = vermeulen_johnson(&per_axle)?;
     let (f, fp) = (per_wheel.creep.f11, per_wheel.creep.f22);
     r.computed_raw = Some(f);
     r.rel_error = Some(rel(printed, f).max(rel(printed, fp)));
     // The load per wheel that would reproduce the printed value (f ∝ N^{2/3}).
     let (_, _, _, w) = wheel(ctx)?;
-    let n_f = w / 2.0 * (printed / f).powf(1.5);
-    let n_fp = w / 2.0 * (printed / fp).powf(1.5);
+    let load_for = |coefficient: f64| w / 2.0 * (printed / coefficient).powf(1.5);
     r.checks.push(format!(
         "Hertz + Kalker (N = W/2 = {} lb, E = {} lbf/ft², ν = {}): a = {} ft, b = {} ft, a/b = {}; f = f₁₁ = {} lb, f′ = f₂₂ = {} lb (f/f′ = {})",
         sig(w / 2.0, 5), sig(per_wheel.ellipse.composite_modulus * 2.0 * (1.0 - nu * nu), 4), sig(nu, 3),
@@ -308,26 +352,51 @@ fn example_coefficients(ctx: &Context, claim: &Claim, r: &mut ClaimResult) -> Re
         sig(f, 4), sig(fp, 4), sig(f / fp, 3)
     ));
     r.checks.push(format!(
-        "Hertz + Johnson's circular formulas at c = √(ab) (Vermeulen–Johnson's elliptical functions are not available): f = {} lb, f′ = {} lb",
-        sig(jf, 4), sig(jfp, 4)
+        "Hertz + Vermeulen–Johnson (derived, same ellipse): f = GπAB/Φ = {} lb, f′ = GπAB/ψ₁ = {} lb (f/f′ = {})",
+        sig(jf, 4),
+        sig(jfp, 4),
+        sig(jf / jfp, 3)
     ));
     r.checks.push(format!(
-        "with the whole axle load W on one wheel: Kalker f = {} lb, f′ = {} lb; Johnson f = {} lb, f′ = {} lb. Kalker reproduces {} lb for f with N = {} lb, for f′ with N = {} lb per wheel",
-        sig(per_axle.creep.f11, 4), sig(per_axle.creep.f22, 4), sig(jf2, 4), sig(jfp2, 4), sig(printed, 2), sig(n_f, 4), sig(n_fp, 4)
+        "with the whole axle load W on one wheel: Kalker f = {} lb, f′ = {} lb; Vermeulen–Johnson f = {} lb, f′ = {} lb. {} lb per wheel needs N = {} lb (f) and {} lb (f′) with Kalker, {} lb and {} lb with Vermeulen–Johnson",
+        sig(per_axle.creep.f11, 4), sig(per_axle.creep.f22, 4), sig(jf2, 4), sig(jfp2, 4), sig(printed, 2),
+        sig(load_for(f), 4), sig(load_for(fp), 4), sig(load_for(jf), 4), sig(load_for(jfp), 4)
     ));
-    let holds = rel(printed, f) < 0.17 && rel(printed, fp) < 0.17; // "3 × 10⁶": one significant figure, ±0.5 × 10⁶
+    // "3 × 10⁶": one significant figure, ±0.5 × 10⁶; either theory at the stated load would do.
+    let near = |x: f64| (x - printed).abs() <= 0.5e6;
+    let holds = (near(f) && near(fp)) || (near(jf) && near(jfp));
     if !holds {
+        let slip = if near(jf2) && near(jfp2) {
+            format!(
+                "with the axle load on one wheel (a plausible slip, W for W/2) Vermeulen–Johnson gives f = {} lb and f′ = {} lb, both within the printed precision, though still f ≠ f′ — a chance match is likely among so many options (load, material, theory)",
+                sig(jf2, 3),
+                sig(jfp2, 3)
+            )
+        } else {
+            format!(
+                "with the axle load on one wheel (W for W/2) Vermeulen–Johnson gives f = {} lb, f′ = {} lb, not both within the printed precision either",
+                sig(jf2, 3),
+                sig(jfp2, 3)
+            )
+        };
         r.diagnosis = Some(format!(
-            "not reproduced: Hertz + Kalker give f = {} lb and f′ = {} lb for the example wheel ({}× and {}× the printed value), and f ≠ f′ (a/b = {}); plausible in order of magnitude, not as a computed value. Reproducing it takes {}–{} times the load per wheel; with the axle load on one wheel (a plausible slip, W for W/2) Johnson's formulas give f′ = {} lb, near the printed value, but f = {} lb — a chance match is likely among so many options",
+            "not reproduced: for the example wheel Hertz + Kalker give f = {} lb and f′ = {} lb ({}× and {}× the printed value) and Hertz + Vermeulen–Johnson, the paper's own route, f = {} lb and f′ = {} lb ({}× and {}×); both give f ≠ f′ (a/b = {}, f/f′ = {} and {}). Plausible in order of magnitude, not as a computed value: reproducing it takes {}–{} times the load per wheel with Vermeulen–Johnson ({}–{} with Kalker); {}",
             sig(f, 3),
             sig(fp, 3),
             sig(f / printed, 2),
             sig(fp / printed, 2),
+            sig(jf, 3),
+            sig(jfp, 3),
+            sig(jf / printed, 2),
+            sig(jfp / printed, 2),
             sig(per_wheel.ellipse.ratio(), 3),
-            sig(n_f / (w / 2.0), 3),
-            sig(n_fp / (w / 2.0), 3),
-            sig(jfp2, 3),
-            sig(jf2, 3)
+            sig(f / fp, 3),
+            sig(jf / jfp, 3),
+            sig(load_for(jf) / (w / 2.0), 3),
+            sig(load_for(jfp) / (w / 2.0), 3),
+            sig(load_for(f) / (w / 2.0), 3),
+            sig(load_for(fp) / (w / 2.0), 3),
+            slip
         ));
     }
     Ok(holds)
