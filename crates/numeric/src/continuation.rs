@@ -15,9 +15,18 @@
 //!   `‖z‖²_W = Σ (zᵢ/sᵢ)²` with the caller's scales `s` for state, period and parameter.
 //! * Predictor `z* = z + h τ`; corrector: Newton on `[G(z); ⟨Wτ, z − z*⟩] = 0` (the pseudo-arclength
 //!   condition), converged by the criteria of [`find_periodic_orbit`](crate::find_periodic_orbit).
+//!   It is a chord method: the matrix is the one of the point the step starts from (its
+//!   variational flow is at hand), the iterations integrate `x(T)` alone (some thirty times
+//!   cheaper than with `Φ` and `ξ` for a vehicle of tens of states), and a variational flow at
+//!   the iterate refreshes the matrix whenever a step shrinks by less than 0.3 of the previous one.
+//!   Convergence is judged by the same criteria as Newton's, and the returned point is always
+//!   re-integrated with its variational equations and must meet the residual criterion on that
+//!   flow too, so its multipliers, tangent and residual are exact for it; the chord changes the
+//!   path to the point, not the point's tolerances.
 //!   Step control: a failed or too-far (`‖z − z*‖_W > h`) or too-sharply-turning (`⟨τ, τ₋⟩_W <
 //!   0.9`) step is retried at half the length; after a success the length is scaled by
-//!   `target / iterations` (within ½–2) up to `max_step`.
+//!   `target / iterations` (within ½–2) up to `max_step`, a chord iteration counting as half a
+//!   Newton iteration.
 //! * Folds of cycles: a sign change of `dp/ds` (`τ_p`) between consecutive points. The fold is
 //!   located by Brent's method on `σ ↦ τ_p(z(σ))`, `z(σ)` the point corrected from `z + στ`, to
 //!   `10⁻¹⁰` of the step, and reported with its own multipliers (one of which is then 1, double).
@@ -27,15 +36,24 @@
 //!   `z_H = (x*, 2π/ω, p_H)` along `τ = (Re v, 0, 0)`, so the first predictor is
 //!   `x₀ = x* + ε Re v/‖Re v‖_W`, `T = 2π/ω`; or from a given cycle, corrected by shooting first.
 
+use std::ops::ControlFlow;
+
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 use crate::critical::brent;
 use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
 use crate::floquet::{FloquetMultipliers, floquet_multipliers};
-use crate::flow::{Flow, StateRange, flow};
-use crate::shooting::{ShootingOptions, find_periodic_orbit, solve};
+use crate::flow::{Flow, StateRange, flow, simulate};
+use crate::shooting::{Factored, ShootingOptions, find_periodic_orbit, solve};
 use crate::vector_field::VectorField;
+
+/// A chord step must shrink at least by this factor over the previous one, or the corrector's
+/// matrix is refreshed by a variational flow at the current iterate.
+const CHORD_CONTRACTION: f64 = 0.3;
+
+/// The chord iterations' plain integrations are this much tighter than the variational ones.
+const PLAIN_FLOW_TIGHTENING: f64 = 10.0;
 
 /// Where a branch of periodic orbits starts.
 #[derive(Debug, Clone, PartialEq)]
@@ -203,6 +221,10 @@ struct Corrected {
     z: DVector<f64>,
     flow: Flow,
     iterations: usize,
+    /// Newton iterations' worth of the work: a chord iteration counts half, since it converges
+    /// linearly where Newton converges quadratically (what the step control compares with
+    /// `target_iterations`).
+    effort: f64,
 }
 
 struct Continuer<'a, F: ?Sized> {
@@ -251,8 +273,49 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         m
     }
 
-    /// Newton on `[G(z); ⟨normal, z − predicted⟩] = 0` from `predicted`.
-    fn correct(&self, predicted: &DVector<f64>, normal: &DVector<f64>) -> Result<Corrected> {
+    /// `x(T)` alone at `z` (no variational equations): the residual of a chord iteration.
+    fn state_at(&self, z: &DVector<f64>) -> Result<DVector<f64>> {
+        let n = self.n;
+        let (t, p) = (z[n], z[n + 1]);
+        if t <= 0.0 {
+            return Err(NumericError::DegenerateOrbit { reason: "the period left (0, ∞)" });
+        }
+        // Ten times tighter than the variational flow: the chord converges to the root of this
+        // map, which must lie well inside the tolerance of the variational flow's root (the two
+        // differ by the integration error over `1 − μ`, large near a Hopf point or a fold).
+        let mut integrator = self.options.shooting.flow.integrator.clone();
+        integrator.rtol /= PLAIN_FLOW_TIGHTENING;
+        integrator.atol /= PLAIN_FLOW_TIGHTENING;
+        let run =
+            simulate(self.field, &z.as_slice()[..n], (0.0, t), |_| p, &integrator, |_| ControlFlow::Continue(()))?;
+        Ok(run.state)
+    }
+
+    /// `[G(z); ⟨normal, z − predicted⟩/‖normal‖_W]` from `x(T)` at `z`.
+    fn residual(
+        &self,
+        z: &DVector<f64>,
+        end: &DVector<f64>,
+        predicted: &DVector<f64>,
+        phase: &[f64],
+        normal: &DVector<f64>,
+    ) -> DVector<f64> {
+        let n = self.n;
+        let mut g = DVector::zeros(n + 2);
+        for i in 0..n {
+            g[i] = end[i] - z[i];
+            g[n] += phase[i] * (z[i] - predicted[i]);
+        }
+        g[n + 1] = self.inner(normal, &(z - predicted)) / self.inner(normal, normal).sqrt();
+        g
+    }
+
+    /// Newton on `[G(z); ⟨normal, z − predicted⟩] = 0` from `predicted`, as a chord method (see
+    /// the module documentation): the matrix from `reference`'s flow (the branch point the step
+    /// started from) or from a variational flow, refreshed by one at the current iterate when a
+    /// step contracts by less than [`CHORD_CONTRACTION`]; the returned point is always verified
+    /// with a variational flow at it, whose data it carries.
+    fn correct(&self, predicted: &DVector<f64>, normal: &DVector<f64>, reference: Option<&Flow>) -> Result<Corrected> {
         let (n, shooting) = (self.n, &self.options.shooting);
         let mut phase = vec![0.0; n];
         self.field.evaluate(&predicted.as_slice()[..n], predicted[n + 1], &mut phase);
@@ -260,34 +323,61 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         if phase.iter().all(|&v| v == 0.0) {
             return Err(NumericError::DegenerateOrbit { reason: "the predicted point is an equilibrium" });
         }
-        let max_iterations = (shooting.max_iterations / 3).max(4);
+        const WHAT: &str = "continuation corrector matrix";
+        let newton_limit = (shooting.max_iterations / 3).max(4);
+        let iteration_limit = 3 * newton_limit;
+        let row = normal.component_mul(&self.weights) / self.inner(normal, normal).sqrt();
+        let mut matrix = reference.map(|flow| Factored::new(self.bordered(flow, &phase, &row), WHAT)).transpose()?;
+        let mut refresh = matrix.is_none();
+        let mut newton = 0;
         let mut z = predicted.clone();
         let mut last_step = f64::INFINITY;
         let mut residual = f64::INFINITY;
-        for iteration in 0..=max_iterations {
-            let flow = self.flow_at(&z)?;
-            let mut g = DVector::zeros(n + 2);
-            for i in 0..n {
-                g[i] = flow.state[i] - z[i];
-                g[n] += phase[i] * (z[i] - predicted[i]);
-            }
-            g[n + 1] = self.inner(normal, &(&z - predicted)) / self.inner(normal, normal).sqrt();
+        for iteration in 0..=iteration_limit {
+            let mut variational = None;
+            let end = if refresh {
+                let flow = self.flow_at(&z)?;
+                matrix = Some(Factored::new(self.bordered(&flow, &phase, &row), WHAT)?);
+                newton += 1;
+                let end = flow.state.clone();
+                variational = Some(flow);
+                end
+            } else {
+                self.state_at(&z)?
+            };
+            let mut g = self.residual(&z, &end, predicted, &phase, normal);
+            let step_bound = shooting.step_tolerance * (1.0 + z.amax());
+            let residual_bound = shooting.residual_tolerance * (1.0 + z.rows(0, n).amax());
             residual = g.amax();
-            let scale = 1.0 + z.rows(0, n).amax();
-            if residual <= shooting.residual_tolerance * scale
-                && last_step <= shooting.step_tolerance * (1.0 + z.amax())
-            {
-                return Ok(Corrected { z, flow, iterations: iteration });
+            if residual <= residual_bound && last_step <= step_bound {
+                let flow = match variational {
+                    Some(flow) => flow,
+                    None => {
+                        let flow = self.flow_at(&z)?;
+                        g = self.residual(&z, &flow.state, predicted, &phase, normal);
+                        residual = g.amax();
+                        flow
+                    }
+                };
+                if residual <= residual_bound {
+                    let effort = newton as f64 + (iteration + 1 - newton) as f64 / 3.0;
+                    return Ok(Corrected { z, flow, iterations: iteration, effort });
+                }
+                // The variational integration (error control over more components) disagrees with
+                // the plain one by more than the tolerance: Newton from its own matrix.
+                matrix = Some(Factored::new(self.bordered(&flow, &phase, &row), WHAT)?);
+                newton += 1;
             }
-            if iteration == max_iterations {
+            if iteration == iteration_limit || newton > newton_limit {
                 break;
             }
-            let row = normal.component_mul(&self.weights) / self.inner(normal, normal).sqrt();
-            let delta = solve(self.bordered(&flow, &phase, &row), -g, "continuation corrector matrix")?;
+            let delta = matrix.as_ref().map_or(Err(NumericError::SingularJacobian { what: WHAT }), |m| m.solve(&-g))?;
+            let step = delta.amax();
+            refresh = step > CHORD_CONTRACTION * last_step;
             z += &delta;
-            last_step = delta.amax();
+            last_step = step;
         }
-        Err(NumericError::NewtonDidNotConverge { what: "continuation corrector", iterations: max_iterations, residual })
+        Err(NumericError::NewtonDidNotConverge { what: "continuation corrector", iterations: newton_limit, residual })
     }
 
     /// The unit tangent at a corrected point, oriented along `previous`.
@@ -327,9 +417,15 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
     }
 
     /// A step of length `h` from `(z, τ)`: the corrected point, its tangent, or why not.
-    fn step(&self, z: &DVector<f64>, tangent: &DVector<f64>, h: f64) -> Result<(Corrected, DVector<f64>)> {
+    fn step(
+        &self,
+        z: &DVector<f64>,
+        reference: Option<&Flow>,
+        tangent: &DVector<f64>,
+        h: f64,
+    ) -> Result<(Corrected, DVector<f64>)> {
         let predicted = z + tangent * h;
-        let corrected = self.correct(&predicted, tangent)?;
+        let corrected = self.correct(&predicted, tangent, reference)?;
         let moved = &corrected.z - &predicted;
         if self.inner(&moved, &moved).sqrt() > h {
             return Err(NumericError::ContinuationFailed {
@@ -350,18 +446,19 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
     /// The fold between `(z, τ)` and the point a step `h` further, where `τ_p` changes sign.
     fn locate_fold(
         &self,
-        z: &DVector<f64>,
+        from: &Corrected,
         tangent: &DVector<f64>,
         h: f64,
         slope_end: f64,
     ) -> Result<(Corrected, DVector<f64>)> {
-        let n = self.n;
+        let (n, z) = (self.n, &from.z);
+        let reference = Some(&from.flow);
         let slope = |sigma: f64| -> Result<f64> {
-            let corrected = self.correct(&(z + tangent * sigma), tangent)?;
+            let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
             Ok(self.tangent(&corrected, tangent)?[n + 1])
         };
         let (sigma, _) = brent(slope, (0.0, tangent[n + 1]), (h, slope_end), None, |_| 1e-10 * h, 100)?;
-        let corrected = self.correct(&(z + tangent * sigma), tangent)?;
+        let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
         let fold_tangent = self.tangent(&corrected, tangent)?;
         Ok((corrected, fold_tangent))
     }
@@ -401,7 +498,7 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
 
     let mut points = Vec::new();
     let mut folds = Vec::new();
-    let (mut z, mut tangent, mut h);
+    let (mut current, mut tangent, mut h);
     match start {
         BranchStart::Hopf { equilibrium, parameter, frequency, eigenvector } => {
             ensure_dimension("Hopf equilibrium length", n, equilibrium.len())?;
@@ -430,7 +527,7 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
             // The first cycle: steps from the Hopf point, halved until one converges.
             h = options.initial_step;
             let first = loop {
-                match continuer.step(&hopf, &direction, h) {
+                match continuer.step(&hopf, None, &direction, h) {
                     Ok(found) => break found,
                     Err(_) if h * 0.5 < options.min_step => {
                         return Err(NumericError::ContinuationFailed {
@@ -443,7 +540,7 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
             };
             let (corrected, first_tangent) = first;
             points.push(continuer.point(&corrected, &first_tangent, 0.0)?);
-            z = corrected.z;
+            current = corrected;
             tangent = first_tangent;
         }
         BranchStart::Cycle { state, period, parameter, increasing_parameter } => {
@@ -452,13 +549,18 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
             z0.rows_mut(0, n).copy_from(&orbit.initial_state);
             z0[n] = orbit.period;
             z0[n + 1] = orbit.parameter;
-            let corrected = Corrected { flow: continuer.flow_at(&z0)?, z: z0, iterations: orbit.iterations };
+            let corrected = Corrected {
+                flow: continuer.flow_at(&z0)?,
+                z: z0,
+                iterations: orbit.iterations,
+                effort: orbit.iterations as f64,
+            };
             let mut along_p = DVector::zeros(n + 2);
             along_p[n + 1] = if *increasing_parameter { 1.0 } else { -1.0 };
             // Bordered by e_p: the tangent with τ_p = ±1, then normalised.
             let first_tangent = continuer.tangent(&corrected, &along_p.component_div(&continuer.weights))?;
             points.push(continuer.point(&corrected, &first_tangent, 0.0)?);
-            z = corrected.z;
+            current = corrected;
             tangent = first_tangent;
             h = options.initial_step;
         }
@@ -469,7 +571,7 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
         if points.len() >= options.max_points {
             break StopReason::MaxPoints;
         }
-        let (corrected, new_tangent) = match continuer.step(&z, &tangent, h) {
+        let (corrected, new_tangent) = match continuer.step(&current.z, Some(&current.flow), &tangent, h) {
             Ok(found) => found,
             Err(error) => {
                 h *= 0.5;
@@ -484,12 +586,12 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
             break StopReason::ParameterRange;
         }
         let slope_before = tangent[n + 1];
-        let offset = &corrected.z - &z;
+        let offset = &corrected.z - &current.z;
         let step_arclength = continuer.inner(&offset, &offset).sqrt();
         if slope_before * new_tangent[n + 1] < 0.0 {
-            let fold = match continuer.locate_fold(&z, &tangent, h, new_tangent[n + 1]) {
+            let fold = match continuer.locate_fold(&current, &tangent, h, new_tangent[n + 1]) {
                 Ok((at_fold, fold_tangent)) => {
-                    let offset = &at_fold.z - &z;
+                    let offset = &at_fold.z - &current.z;
                     let fold_arclength = arclength + continuer.inner(&offset, &offset).sqrt();
                     Fold {
                         point: continuer.point(&at_fold, &fold_tangent, fold_arclength)?,
@@ -513,9 +615,9 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
         if amplitude < options.amplitude_range.0 || amplitude > options.amplitude_range.1 {
             break StopReason::AmplitudeRange;
         }
-        let iterations = corrected.iterations.max(1) as f64;
+        let iterations = corrected.effort.max(1.0);
         points.push(point);
-        z = corrected.z;
+        current = corrected;
         tangent = new_tangent;
         h = (h * (options.target_iterations as f64 / iterations).clamp(0.5, 2.0)).min(options.max_step);
     };

@@ -238,6 +238,7 @@ pub fn flow<F: VectorField + ?Sized>(
         y[n + i * n + i] = 1.0;
     }
     let mut jacobian = DMatrix::zeros(n, n);
+    let mut sparse = SparseColumns::default();
     let mut rhs = |_t: f64, y: &[f64], out: &mut [f64]| -> Result<()> {
         let (x, rest) = y.split_at(n);
         let (phi, xi) = rest.split_at(n * n);
@@ -250,8 +251,13 @@ pub fn flow<F: VectorField + ?Sized>(
         field.parameter_derivative(x, parameter, dxi);
         ensure_finite(dxi.iter(), "parameter derivative ∂f/∂p")?;
         dphi.fill(0.0);
-        multiply_add(&jacobian, phi, dphi);
-        multiply_add(&jacobian, xi, dxi);
+        if sparse.load(&jacobian) {
+            sparse.multiply_add(phi, dphi);
+            sparse.multiply_add(xi, dxi);
+        } else {
+            multiply_add(&jacobian, phi, dphi);
+            multiply_add(&jacobian, xi, dxi);
+        }
         Ok(())
     };
 
@@ -518,6 +524,52 @@ fn multiply_add(a: &DMatrix<f64>, b: &[f64], out: &mut [f64]) {
     }
 }
 
+/// The non-zero entries of a matrix by columns (compressed sparse columns), for the variational
+/// products when `f_x` is sparse: a mechanical system's `f_x = [0 I; −M⁻¹K −M⁻¹C]` has half its
+/// entries zero structurally, more where the bodies are coupled only through a few springs.
+#[derive(Default)]
+struct SparseColumns {
+    n: usize,
+    /// `(row, value)` of every non-zero entry, column after column.
+    entries: Vec<(usize, f64)>,
+    /// Column `k`'s entries are `entries[starts[k]..starts[k + 1]]`.
+    starts: Vec<usize>,
+}
+
+impl SparseColumns {
+    /// Takes `a`'s non-zero pattern; `false` (and the dense product should be used) when more
+    /// than a third of its entries are non-zero, where the contiguous column updates win.
+    fn load(&mut self, a: &DMatrix<f64>) -> bool {
+        let n = a.nrows();
+        self.n = n;
+        self.entries.clear();
+        self.starts.clear();
+        for column in a.as_slice().chunks_exact(n) {
+            self.starts.push(self.entries.len());
+            self.entries.extend(column.iter().enumerate().filter(|(_, v)| **v != 0.0).map(|(i, v)| (i, *v)));
+            if self.entries.len() * 3 > n * n {
+                return false;
+            }
+        }
+        self.starts.push(self.entries.len());
+        true
+    }
+
+    /// `out += a b` as [`multiply_add`], over `a`'s non-zero entries only.
+    fn multiply_add(&self, b: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        for (b_column, out_column) in b.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
+            for (k, &factor) in b_column.iter().enumerate() {
+                if factor != 0.0 {
+                    for &(i, entry) in &self.entries[self.starts[k]..self.starts[k + 1]] {
+                        out_column[i] += entry * factor;
+                    }
+                }
+            }
+        }
+    }
+}
+
 fn side_of(sigma: f64) -> f64 {
     if sigma > 0.0 {
         1.0
@@ -525,5 +577,39 @@ fn side_of(sigma: f64) -> f64 {
         -1.0
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sparse product against the dense one, on a matrix with a mechanical system's pattern
+    /// (`[0 I; A B]` with scattered zeros in `A`, `B`) and a dense right factor.
+    #[test]
+    fn sparse_product_equals_the_dense_one() {
+        let (n, half) = (8, 4);
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            if i < half {
+                f64::from(u8::from(j == i + half))
+            } else if (i * 7 + j * 3) % 4 == 0 {
+                0.5 + (i * n + j) as f64 / 10.0
+            } else {
+                0.0
+            }
+        });
+        let b: Vec<f64> = (0..n * n).map(|k| ((k * 37 % 11) as f64 - 5.0) / 3.0).collect();
+        let mut sparse = SparseColumns::default();
+        assert!(sparse.load(&a), "{} non-zeros of {}", a.iter().filter(|v| **v != 0.0).count(), n * n);
+        let (mut by_sparse, mut by_dense) = (vec![1.0; n * n], vec![1.0; n * n]);
+        sparse.multiply_add(&b, &mut by_sparse);
+        multiply_add(&a, &b, &mut by_dense);
+        let expected = &a * DMatrix::from_column_slice(n, n, &b) + DMatrix::from_element(n, n, 1.0);
+        for k in 0..n * n {
+            assert!((by_sparse[k] - expected.as_slice()[k]).abs() <= 1e-13 * (1.0 + expected.as_slice()[k].abs()));
+            assert!((by_dense[k] - expected.as_slice()[k]).abs() <= 1e-13 * (1.0 + expected.as_slice()[k].abs()));
+        }
+        // A dense matrix is refused (the dense product is used for it).
+        assert!(!sparse.load(&DMatrix::from_element(n, n, 1.0)));
     }
 }

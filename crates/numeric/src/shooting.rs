@@ -192,14 +192,31 @@ pub fn find_periodic_orbit<F: VectorField + ?Sized>(
 
 /// Solves `A x = b` by LU with partial pivoting, refusing a singular or ill-conditioned `A`.
 pub(crate) fn solve(a: DMatrix<f64>, b: DVector<f64>, what: &'static str) -> Result<DVector<f64>> {
-    let lu = a.lu();
-    let u = lu.u();
-    let (max_pivot, min_pivot) =
-        u.diagonal().iter().fold((0.0_f64, f64::INFINITY), |(hi, lo), d| (hi.max(d.abs()), lo.min(d.abs())));
-    if min_pivot.is_nan() || min_pivot <= max_pivot * 1e3 * f64::EPSILON {
-        return Err(NumericError::SingularJacobian { what });
+    Factored::new(a, what)?.solve(&b)
+}
+
+/// An LU factorisation with partial pivoting of a matrix found not to be singular or
+/// ill-conditioned (smallest pivot above `10³ ε` times the largest), for several solves.
+pub(crate) struct Factored {
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+    what: &'static str,
+}
+
+impl Factored {
+    pub(crate) fn new(a: DMatrix<f64>, what: &'static str) -> Result<Self> {
+        let lu = a.lu();
+        let u = lu.u();
+        let (max_pivot, min_pivot) =
+            u.diagonal().iter().fold((0.0_f64, f64::INFINITY), |(hi, lo), d| (hi.max(d.abs()), lo.min(d.abs())));
+        if min_pivot.is_nan() || min_pivot <= max_pivot * 1e3 * f64::EPSILON {
+            return Err(NumericError::SingularJacobian { what });
+        }
+        Ok(Self { lu, what })
     }
-    let x = lu.solve(&b).ok_or(NumericError::SingularJacobian { what })?;
-    ensure_finite(x.iter(), what)?;
-    Ok(x)
+
+    pub(crate) fn solve(&self, b: &DVector<f64>) -> Result<DVector<f64>> {
+        let x = self.lu.solve(b).ok_or(NumericError::SingularJacobian { what: self.what })?;
+        ensure_finite(x.iter(), self.what)?;
+        Ok(x)
+    }
 }
