@@ -588,6 +588,13 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
         let slope_before = tangent[n + 1];
         let offset = &corrected.z - &current.z;
         let step_arclength = continuer.inner(&offset, &offset).sqrt();
+        // The amplitude first: a branch that reaches a Hopf point passes through it (to the same
+        // cycles a half period on), where dp/ds changes sign too, and that is not a fold.
+        let point = continuer.point(&corrected, &new_tangent, arclength + step_arclength)?;
+        let amplitude = point.amplitude;
+        if amplitude < options.amplitude_range.0 || amplitude > options.amplitude_range.1 {
+            break StopReason::AmplitudeRange;
+        }
         if slope_before * new_tangent[n + 1] < 0.0 {
             let fold = match continuer.locate_fold(&current, &tangent, h, new_tangent[n + 1]) {
                 Ok((at_fold, fold_tangent)) => {
@@ -610,11 +617,6 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
             folds.push(fold);
         }
         arclength += step_arclength;
-        let point = continuer.point(&corrected, &new_tangent, arclength)?;
-        let amplitude = point.amplitude;
-        if amplitude < options.amplitude_range.0 || amplitude > options.amplitude_range.1 {
-            break StopReason::AmplitudeRange;
-        }
         let iterations = corrected.effort.max(1.0);
         points.push(point);
         current = corrected;
