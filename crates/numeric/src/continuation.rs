@@ -331,7 +331,7 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         let mut refresh = matrix.is_none();
         let mut newton = 0;
         let mut z = predicted.clone();
-        let mut last_step = f64::INFINITY;
+        let (mut last_step, mut previous_step) = (f64::INFINITY, f64::INFINITY);
         let mut residual = f64::INFINITY;
         for iteration in 0..=iteration_limit {
             let mut variational = None;
@@ -349,7 +349,11 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
             let step_bound = shooting.step_tolerance * (1.0 + z.amax());
             let residual_bound = shooting.residual_tolerance * (1.0 + z.rows(0, n).amax());
             residual = g.amax();
-            if residual <= residual_bound && last_step <= step_bound {
+            // Newton, once within the criteria, has gone far past them; a chord iteration
+            // converges linearly, so it goes on (cheaply) until the residual is a hundredth of
+            // the bound or the steps stop shrinking (the integration's noise floor).
+            let settled = residual <= 0.01 * residual_bound || last_step >= CHORD_CONTRACTION * previous_step;
+            if residual <= residual_bound && last_step <= step_bound && settled {
                 let flow = match variational {
                     Some(flow) => flow,
                     None => {
@@ -375,6 +379,7 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
             let step = delta.amax();
             refresh = step > CHORD_CONTRACTION * last_step;
             z += &delta;
+            previous_step = last_step;
             last_step = step;
         }
         Err(NumericError::NewtonDidNotConverge { what: "continuation corrector", iterations: newton_limit, residual })
