@@ -332,6 +332,7 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         let mut newton = 0;
         let mut z = predicted.clone();
         let (mut last_step, mut previous_step) = (f64::INFINITY, f64::INFINITY);
+        let mut first_within = None;
         let mut residual = f64::INFINITY;
         for iteration in 0..=iteration_limit {
             let mut variational = None;
@@ -353,7 +354,11 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
             // converges linearly, so it goes on (cheaply) until the residual is a hundredth of
             // the bound or the steps stop shrinking (the integration's noise floor).
             let settled = residual <= 0.01 * residual_bound || last_step >= CHORD_CONTRACTION * previous_step;
-            if residual <= residual_bound && last_step <= step_bound && settled {
+            let within = residual <= residual_bound && last_step <= step_bound;
+            if within && first_within.is_none() {
+                first_within = Some((iteration, newton));
+            }
+            if within && settled {
                 let flow = match variational {
                     Some(flow) => flow,
                     None => {
@@ -364,7 +369,9 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
                     }
                 };
                 if residual <= residual_bound {
-                    let effort = newton as f64 + (iteration + 1 - newton) as f64 / 3.0;
+                    // The step control's measure: the work until the criteria first held.
+                    let (iterations, newtons) = first_within.unwrap_or((iteration, newton));
+                    let effort = newtons as f64 + (iterations + 1 - newtons) as f64 / 3.0;
                     return Ok(Corrected { z, flow, iterations: iteration, effort });
                 }
                 // The variational integration (error control over more components) disagrees with
