@@ -1,6 +1,11 @@
-//! Speed targets of the analysis (issue 6): one vehicle, warm, under 50 ms; a 1,000-point sweep under 1 s.
+//! Speed targets of the analysis: the paper's wheelset, warm, under 50 ms; a 1,000-point sweep under
+//! 1 s (issue 6); one bogie vehicle from its eigenvalues (critical speed, modes, no sensitivities, no
+//! exact check) under 5 ms (issue 9).
+//!
+//! Run briefly: `cargo bench -p analysis --bench analysis -- --warm-up-time 1 --measurement-time 2`.
 
-use analysis::Analyzer;
+use analysis::{Analyzer, AssemblyAnalyzer};
+use raildyn::Vehicle;
 use criterion::{Criterion, criterion_main};
 use raildyn::vehicle::VehicleSpec;
 use std::path::Path;
@@ -26,6 +31,12 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             specs.iter().filter_map(|s| analyzer.analyze(s, &quick).expect("analysis").critical_speed).sum::<f64>()
         })
+    });
+    let coach = Vehicle::from_file(root().join("vehicles/passenger-coach.toml")).expect("example coach");
+    let assembly = AssemblyAnalyzer::new(coach.kind()).expect("derives");
+    let eigen_only = analysis::Options { sensitivities: false, ..analysis::Options::default() };
+    c.bench_function("analysis of one bogie vehicle (eigenvalues, modes, no sensitivities)", |b| {
+        b.iter(|| assembly.analyze_eigenvalues(&coach, &eigen_only).expect("analysis").critical_speed_eigen)
     });
 }
 

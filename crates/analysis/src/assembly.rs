@@ -38,6 +38,30 @@ type Sensitivities = BTreeMap<String, f64>;
 /// Relative step of the finite-difference check of the sensitivities.
 const FD_STEP: f64 = 1e-4;
 
+/// The lowest speed of the eigenvalue scan, as a fraction of the highest.
+const LOWEST_SPEED_FRACTION: f64 = 1e-4;
+
+/// The eigenvalue critical speed of `system` on `[LOWEST_SPEED_FRACTION · upper, upper]`.
+fn eigenvalue_crossing(system: &VehicleSystem, upper: f64) -> Result<Option<numeric::Crossing>, String> {
+    critical_speed_from_eigenvalues(system, upper * LOWEST_SPEED_FRACTION, upper).map_err(|e| e.to_string())
+}
+
+/// What the critical-speed part of an analysis found (exact and eigenvalues, or eigenvalues alone).
+struct Found {
+    critical_speed: Option<f64>,
+    critical_speed_bracket: Option<(f64, f64)>,
+    critical_speed_eigen: Option<f64>,
+    methods_agree: bool,
+    trusted_method: &'static str,
+    trusted_critical_speed: Option<f64>,
+    disagreement: Option<String>,
+    /// The eigenvalue crossing, when it is trusted (the exact check agrees, or it is the only one).
+    crossing: Option<numeric::Crossing>,
+    stable_at_all_speeds: bool,
+    explanation: Option<String>,
+    upper: f64,
+}
+
 /// The prepared, symbolic side of the analysis of one assembled kind.
 pub struct AssemblyAnalyzer {
     kind: VehicleKind,
@@ -150,8 +174,7 @@ impl AssemblyAnalyzer {
         let upper = options
             .speed_limit
             .unwrap_or_else(|| (100.0 * reference).max(exact_critical.as_ref().map_or(0.0, |c| 2.0 * c.speed)));
-        let lower = upper * 1e-4;
-        let eigen = critical_speed_from_eigenvalues(&system, lower, upper).map_err(|e| e.to_string())?;
+        let eigen = eigenvalue_crossing(&system, upper)?;
         let exact_in_range = exact_critical.as_ref().filter(|c| c.speed <= upper);
         let critical_speed = exact_in_range.map(|c| c.speed);
         let critical_speed_eigen = eigen.as_ref().map(|c| c.parameter);
@@ -169,8 +192,6 @@ impl AssemblyAnalyzer {
                 show(critical_speed_eigen)
             )
         });
-        let crossing = eigen.as_ref().filter(|_| methods_agree);
-        let critical_frequency_hz = crossing.map(|c| c.frequency / std::f64::consts::TAU);
         let stable_at_all_speeds = exact.stable_at_low_speed && exact.critical().is_none();
         let explanation = match (critical_speed, stable_at_all_speeds) {
             (Some(_), _) => None,
@@ -180,16 +201,85 @@ impl AssemblyAnalyzer {
             (None, false) if !exact.stable_at_low_speed => Some("unstable already at the lowest speeds".to_owned()),
             (None, false) => Some(format!("no critical speed up to {}", sig(upper, 4))),
         };
-        let (sensitivities, sensitivities_fd) = match (options.sensitivities, critical_speed, crossing) {
-            (true, Some(vc), Some(_)) => self.sensitivities(spec, &system, vc)?,
+        let found = Found {
+            critical_speed,
+            critical_speed_bracket: exact_in_range.map(|c| (c.bracket.0.to_f64(), c.bracket.1.to_f64())),
+            critical_speed_eigen,
+            methods_agree,
+            trusted_method: if methods_agree { "both" } else { "hurwitz" },
+            trusted_critical_speed: critical_speed,
+            disagreement,
+            crossing: eigen.filter(|_| methods_agree),
+            stable_at_all_speeds,
+            explanation,
+            upper,
+        };
+        self.finish(vehicle, spec, &system, options, found)
+    }
+
+    /// Analyses `vehicle` from the eigenvalues alone, without the exact-in-speed check (which is most of
+    /// the time of [`AssemblyAnalyzer::analyze`] for a bogie vehicle): the critical speed from the
+    /// eigenvalue scan up to `options.speed_limit` (default 100 × the reference speed), the critical
+    /// frequency and mode, the modes against speed when `options.modes`, the sensitivities when
+    /// `options.sensitivities`.
+    ///
+    /// The result has the same keys as `analyze`'s: `critical_speed` and its bracket (the exact
+    /// values) are `None`, `critical_speed_eigen` and `trusted_critical_speed` hold the eigenvalue
+    /// critical speed, and `trusted_method` is `"eigenvalues"`. A sampled scan can miss an unstable
+    /// window much narrower than its grid (10 % steps in speed, refined where the interpolated real
+    /// parts show a trace of one, `raildyn::system::critical_speed_from_eigenvalues`); `analyze`
+    /// keeps the exact check as the judge of that, and the tests compare the two on random vehicles.
+    pub fn analyze_eigenvalues(&self, vehicle: &Vehicle, options: &Options) -> Result<Analysis, String> {
+        options.checked()?;
+        let spec = self.assembly(vehicle)?;
+        let system = self.system(vehicle)?;
+        let upper = options.speed_limit.unwrap_or(100.0 * vehicle.reference_speed());
+        let eigen = eigenvalue_crossing(&system, upper)?;
+        let critical_speed_eigen = eigen.as_ref().map(|c| c.parameter);
+        let found = Found {
+            critical_speed: None,
+            critical_speed_bracket: None,
+            critical_speed_eigen,
+            methods_agree: true,
+            trusted_method: "eigenvalues",
+            trusted_critical_speed: critical_speed_eigen,
+            disagreement: None,
+            explanation: eigen.is_none().then(|| {
+                format!(
+                    "the eigenvalue scan found no loss of stability between {} and {} (the exact check was not run)",
+                    sig(upper * LOWEST_SPEED_FRACTION, 4),
+                    sig(upper, 4)
+                )
+            }),
+            crossing: eigen,
+            stable_at_all_speeds: false,
+            upper,
+        };
+        self.finish(vehicle, spec, &system, options, found)
+    }
+
+    /// The parts of an analysis that follow from the critical speed: sensitivities, modes, the
+    /// critical mode, and the result.
+    fn finish(
+        &self,
+        vehicle: &Vehicle,
+        spec: &AssemblySpec,
+        system: &VehicleSystem,
+        options: &Options,
+        found: Found,
+    ) -> Result<Analysis, String> {
+        let Found { crossing, upper, trusted_critical_speed, .. } = &found;
+        let critical_frequency_hz = crossing.as_ref().map(|c| c.frequency / std::f64::consts::TAU);
+        let (sensitivities, sensitivities_fd) = match (options.sensitivities, trusted_critical_speed, crossing) {
+            (true, Some(vc), Some(_)) => self.sensitivities(spec, system, *vc)?,
             _ => (BTreeMap::new(), BTreeMap::new()),
         };
         // Modal table in equal steps up to 1.5 × the critical speed (or the upper speed when there is none).
-        let modal_top = critical_speed.map_or(upper, |v| (1.5 * v).min(upper));
+        let modal_top = trusted_critical_speed.map_or(*upper, |v| (1.5 * v).min(*upper));
         let (modal, critical_mode) = if options.modes {
-            let modal = modal_results(&system, modal_top, MODAL_SPEEDS, options.min_damping)?;
+            let modal = modal_results(system, modal_top, MODAL_SPEEDS, options.min_damping)?;
             let mode = match crossing {
-                Some(c) => Some(modes::critical_mode(&system, c.parameter, c.eigenvalue, mode_name)?),
+                Some(c) => Some(modes::critical_mode(system, c.parameter, c.eigenvalue, mode_name)?),
                 None => None,
             };
             (modal, mode)
@@ -198,13 +288,13 @@ impl AssemblyAnalyzer {
         };
         let damped = spec.keyed_values().iter().any(|(key, _, v)| key.contains(".c_") && *v != 0.0);
         let a = Analysis {
-            critical_speed,
-            critical_speed_bracket: exact_in_range.map(|c| (c.bracket.0.to_f64(), c.bracket.1.to_f64())),
-            critical_speed_eigen,
-            methods_agree,
-            trusted_method: Some(if methods_agree { "both" } else { "hurwitz" }.to_owned()),
-            trusted_critical_speed: critical_speed,
-            disagreement,
+            critical_speed: found.critical_speed,
+            critical_speed_bracket: found.critical_speed_bracket,
+            critical_speed_eigen: found.critical_speed_eigen,
+            methods_agree: found.methods_agree,
+            trusted_method: Some(found.trusted_method.to_owned()),
+            trusted_critical_speed: found.trusted_critical_speed,
+            disagreement: found.disagreement,
             critical_frequency_hz,
             yaw_per_lateral: None,
             phase_deg: None,
@@ -220,11 +310,11 @@ impl AssemblyAnalyzer {
             ),
             damped,
             max_damping_factor: None,
-            stable_at_all_speeds,
-            explanation,
+            stable_at_all_speeds: found.stable_at_all_speeds,
+            explanation: found.explanation,
             sensitivities,
             sensitivities_fd,
-            speed_limit: upper,
+            speed_limit: found.upper,
             ..Analysis::with_modal(
                 vehicle.kind().name(),
                 vehicle.units().name(),

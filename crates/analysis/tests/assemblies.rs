@@ -323,3 +323,33 @@ fn the_mode_figures_draw_every_mode_against_speed() {
         }
     }
 }
+
+/// The eigenvalue-only analysis (`analyze_eigenvalues`, no exact check) finds the exact critical speed
+/// of every example to the agreement tolerance, with the same frequency, critical mode and modes as
+/// the full analysis (which it shares its code with beyond the critical speed).
+#[test]
+fn the_eigenvalue_only_analysis_agrees_with_the_exact_critical_speed() {
+    for e in examples() {
+        let options = Options { sensitivities: false, ..Options::default() };
+        let quick = e.analyzer.analyze_eigenvalues(&e.vehicle, &options).expect("analysis");
+        let exact = e.analysis.critical_speed.expect("every example hunts");
+        let eigen = quick.critical_speed_eigen.expect("the scan finds it");
+        assert!(((eigen - exact) / exact).abs() <= analysis::CRITICAL_SPEED_AGREEMENT, "{}: {eigen} vs {exact}", e.file);
+        assert_eq!(quick.critical_speed, None, "{}: the exact value was not computed", e.file);
+        assert_eq!(quick.trusted_critical_speed, Some(eigen), "{}", e.file);
+        assert_eq!(quick.trusted_method.as_deref(), Some("eigenvalues"), "{}", e.file);
+        assert_eq!(quick.critical_frequency_hz, e.analysis.critical_frequency_hz, "{}", e.file);
+        assert_eq!(
+            quick.critical_mode.as_ref().map(|m| &m.name),
+            e.analysis.critical_mode.as_ref().map(|m| &m.name),
+            "{}",
+            e.file
+        );
+        // The default upper speed of both is 100 × V0 here (above twice the critical speed).
+        assert_eq!(quick.speed_limit, e.analysis.speed_limit, "{}", e.file);
+        let relative = (quick.modal_speeds[0] - e.analysis.modal_speeds[0]).abs() / e.analysis.modal_speeds[0];
+        assert!(relative <= 1e-9, "{}: the modal speeds follow the critical speed", e.file);
+        assert_eq!(quick.modes.len(), e.analysis.modes.len(), "{}", e.file);
+        assert!(quick.sensitivities.is_empty());
+    }
+}

@@ -1,4 +1,4 @@
-//! Eigenvalues of small real matrices (`n ≤ 8`) on the stack.
+//! Eigenvalues of small real matrices (`n ≤ 32`) on the stack.
 //!
 //! The classical EISPACK pipeline (`balanc`, `elmhes`, `hqr`; see Wilkinson
 //! & Reinsch, *Handbook for Automatic Computation II*, and Numerical
@@ -19,12 +19,18 @@
 //! It exists because nalgebra's general Schur decomposition allocates and
 //! accumulates the orthogonal factor, which makes it about three times
 //! slower than this for the 4 × 4 matrices solved thousands of times per
-//! sweep. Results are checked against nalgebra in the tests.
+//! sweep, and for the 12 × 12 and 28 × 28 state matrices of the assembled
+//! vehicles, whose eigenvalue scans and modal sweeps solve hundreds. Orders
+//! up to 8 get one monomorphised copy each (loops of constant length); orders
+//! 9 to 32 share one 32 × 32 array with the order at run time. Results are
+//! checked against nalgebra in the tests.
 
 use num_complex::Complex64;
 
+/// Largest order with a monomorphised copy of its own.
+const UNROLLED_ORDER: usize = 8;
 /// Largest order handled on the stack.
-pub(crate) const MAX_ORDER: usize = 8;
+pub(crate) const MAX_ORDER: usize = 32;
 /// Iterations allowed per eigenvalue before giving up (EISPACK uses 30).
 const MAX_ITERATIONS_PER_ROOT: usize = 30;
 
@@ -36,32 +42,41 @@ pub(crate) fn small_eigenvalues(n: usize, entry: impl Fn(usize, usize) -> f64, o
     // Monomorphise per order so that loop bounds and strides are constants.
     match n {
         0 => true,
-        1 => SmallMatrix::<1>::from_fn(entry).eigenvalues_into(out),
-        2 => SmallMatrix::<2>::from_fn(entry).eigenvalues_into(out),
-        3 => SmallMatrix::<3>::from_fn(entry).eigenvalues_into(out),
-        4 => SmallMatrix::<4>::from_fn(entry).eigenvalues_into(out),
-        5 => SmallMatrix::<5>::from_fn(entry).eigenvalues_into(out),
-        6 => SmallMatrix::<6>::from_fn(entry).eigenvalues_into(out),
-        7 => SmallMatrix::<7>::from_fn(entry).eigenvalues_into(out),
-        8 => SmallMatrix::<8>::from_fn(entry).eigenvalues_into(out),
+        1 => SmallMatrix::<1>::from_fn(1, entry).eigenvalues_into(out),
+        2 => SmallMatrix::<2>::from_fn(2, entry).eigenvalues_into(out),
+        3 => SmallMatrix::<3>::from_fn(3, entry).eigenvalues_into(out),
+        4 => SmallMatrix::<4>::from_fn(4, entry).eigenvalues_into(out),
+        5 => SmallMatrix::<5>::from_fn(5, entry).eigenvalues_into(out),
+        6 => SmallMatrix::<6>::from_fn(6, entry).eigenvalues_into(out),
+        7 => SmallMatrix::<7>::from_fn(7, entry).eigenvalues_into(out),
+        8 => SmallMatrix::<8>::from_fn(8, entry).eigenvalues_into(out),
+        9..=MAX_ORDER => SmallMatrix::<MAX_ORDER>::from_fn(n, entry).eigenvalues_into(out),
         _ => false,
     }
 }
 
-/// A dense `N × N` matrix on the stack.
+/// A dense `n × n` matrix in the leading block of an `N × N` array on the stack.
 struct SmallMatrix<const N: usize> {
     a: [[f64; N]; N],
+    n: usize,
 }
 
 impl<const N: usize> SmallMatrix<N> {
-    fn from_fn(entry: impl Fn(usize, usize) -> f64) -> Self {
+    fn from_fn(n: usize, entry: impl Fn(usize, usize) -> f64) -> Self {
+        debug_assert!(n <= N && (N > UNROLLED_ORDER || n == N));
         let mut a = [[0.0; N]; N];
-        for (i, row) in a.iter_mut().enumerate() {
-            for (j, value) in row.iter_mut().enumerate() {
+        for (i, row) in a.iter_mut().enumerate().take(n) {
+            for (j, value) in row.iter_mut().enumerate().take(n) {
                 *value = entry(i, j);
             }
         }
-        Self { a }
+        Self { a, n }
+    }
+
+    /// The order: the constant `N` for the unrolled copies, so that their loop bounds fold.
+    #[inline(always)]
+    fn order(&self) -> usize {
+        if N <= UNROLLED_ORDER { N } else { self.n }
     }
 
     #[inline(always)]
@@ -77,7 +92,8 @@ impl<const N: usize> SmallMatrix<N> {
     fn eigenvalues_into(mut self, out: &mut [Complex64]) -> bool {
         self.balance();
         self.reduce_to_hessenberg();
-        self.hessenberg_qr(out) && out[..N].iter().all(|z| z.re.is_finite() && z.im.is_finite())
+        let n = self.order();
+        self.hessenberg_qr(out) && out[..n].iter().all(|z| z.re.is_finite() && z.im.is_finite())
     }
 
     /// Diagonal similarity by powers of two (EISPACK `balanc` without the
@@ -85,7 +101,7 @@ impl<const N: usize> SmallMatrix<N> {
     fn balance(&mut self) {
         const RADIX: f64 = 2.0;
         const RADIX_SQ: f64 = RADIX * RADIX;
-        let n = N;
+        let n = self.order();
         // The loop terminates in practice after a few sweeps; the cap only
         // guards against pathological oscillation.
         for _sweep in 0..64 {
@@ -132,7 +148,7 @@ impl<const N: usize> SmallMatrix<N> {
     /// Upper Hessenberg form by elimination with partial pivoting
     /// (EISPACK `elmhes`); entries below the subdiagonal are zeroed.
     fn reduce_to_hessenberg(&mut self) {
-        let n = N;
+        let n = self.order();
         for m in 1..n.saturating_sub(1) {
             let mut pivot: f64 = 0.0;
             let mut pivot_row = m;
@@ -171,7 +187,7 @@ impl<const N: usize> SmallMatrix<N> {
 
     /// Francis double-shift QR on an upper Hessenberg matrix (EISPACK `hqr`).
     fn hessenberg_qr(&mut self, out: &mut [Complex64]) -> bool {
-        let n = N;
+        let n = self.order();
         if n == 0 {
             return true;
         }

@@ -150,8 +150,9 @@ pub fn modal_sweep<S: SpeedDependentSystem + ?Sized>(system: &S, speeds: &[f64])
 }
 
 impl ModalSweep {
-    /// The least damping ratio over the swept speeds, refined between samples (golden-section
-    /// search on `ζ_min(V)` in the bracket around the least sampled value), with the branch holding it.
+    /// The least damping ratio over the swept speeds, refined between samples (Brent's minimiser,
+    /// golden section with parabolic steps, on `ζ_min(V)` in the bracket around the least sampled
+    /// value, to 1e-9 in speed), with the branch holding it.
     ///
     /// `None` when no eigenvalue has a damping ratio (all zero).
     pub fn minimum_damping<S: SpeedDependentSystem + ?Sized>(&self, system: &S) -> Result<Option<MinimumDamping>> {
@@ -175,23 +176,8 @@ impl ModalSweep {
         };
         if hi > lo {
             let f = |v: f64| -> Result<Option<(f64, Complex64)>> { least_damped(&checked_matrix(system, v)?) };
-            let ratio = (5f64.sqrt() - 1.0) / 2.0;
-            let (mut a, mut b) = (lo, hi);
-            for _ in 0..60 {
-                let c = b - ratio * (b - a);
-                let d = a + ratio * (b - a);
-                let fc = f(c)?.map_or(f64::INFINITY, |x| x.0);
-                let fd = f(d)?.map_or(f64::INFINITY, |x| x.0);
-                if fc < fd {
-                    b = d
-                } else {
-                    a = c
-                }
-                if (b - a) <= 1e-13 * b.abs() {
-                    break;
-                }
-            }
-            let v = 0.5 * (a + b);
+            // The minimum's speed is fixed only to about √ε of it (ζ is flat there), its value to rounding.
+            let v = minimise(|v| Ok(f(v)?.map_or(f64::INFINITY, |x| x.0)), lo, hi, 1e-9, 100)?;
             if let Some((d, z)) = f(v)?
                 && d < found.damping_ratio
             {
@@ -202,7 +188,7 @@ impl ModalSweep {
     }
 
     /// The lowest swept speed at which some eigenvalue's damping ratio falls below `threshold`,
-    /// refined by bisection on `ζ_min(V) − threshold` to a relative width of 1e-12; `None` if it stays
+    /// refined by Brent's method on `ζ_min(V) − threshold` to a relative width of 1e-12; `None` if it stays
     /// at or above the threshold over the whole sweep (or is below it at the first speed: then the
     /// first speed is returned with `below_from_start = true`).
     pub fn threshold_speed<S: SpeedDependentSystem + ?Sized>(
@@ -220,21 +206,13 @@ impl ModalSweep {
                 branch: self.least_branch(0),
             }));
         }
+        // No resolved damping ratio at all counts as fully damped (1), above any threshold (< 1).
         let f = |v: f64| -> Result<f64> {
-            Ok(least_damped(&checked_matrix(system, v)?)?.map_or(f64::INFINITY, |x| x.0) - threshold)
+            Ok(least_damped(&checked_matrix(system, v)?)?.map_or(1.0, |x| x.0) - threshold)
         };
-        let (mut a, mut b) = (self.speeds[k - 1], self.speeds[k]);
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if f(m)? < 0.0 {
-                b = m
-            } else {
-                a = m
-            }
-            if b - a <= 1e-12 * b.abs() {
-                break;
-            }
-        }
+        let (a, b) = (self.speeds[k - 1], self.speeds[k]);
+        let (fa, fb) = (f(a)?, f(b)?);
+        let (b, _) = crate::critical::brent(f, (a, fa), (b, fb), None, |v| 1e-12 * v.abs(), 200)?;
         Ok(Some(ThresholdCrossing { speed: b, below_from_start: false, branch: self.least_branch(k) }))
     }
 
@@ -244,6 +222,65 @@ impl ModalSweep {
             .min_by(|x, y| x.1.total_cmp(&y.1))
             .map_or(0, |x| x.0)
     }
+}
+
+/// The minimum of `f` on `[a, b]` by Brent's method (golden-section steps, parabolic ones where they
+/// are safe; R. P. Brent, *Algorithms for Minimization without Derivatives*, 1973, ch. 5), to a
+/// relative tolerance `rtol` in `x`: a point `x` of the last bracket, which holds the least value found.
+fn minimise(mut f: impl FnMut(f64) -> Result<f64>, mut a: f64, mut b: f64, rtol: f64, max: usize) -> Result<f64> {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
+    let mut x = a + GOLDEN * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = f(x)?;
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..max {
+        let middle = 0.5 * (a + b);
+        let tol = rtol * x.abs() + f64::MIN_POSITIVE;
+        if (x - middle).abs() <= 2.0 * tol - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol {
+            // The parabola through (x, fx), (w, fw), (v, fv); its vertex at x + p/q.
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let previous = e;
+            e = d;
+            if p.abs() < (0.5 * q * previous).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                if (x + d) - a < 2.0 * tol || b - (x + d) < 2.0 * tol {
+                    d = if x < middle { tol } else { -tol };
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x < middle { b - x } else { a - x };
+            d = GOLDEN * e;
+        }
+        let u = if d.abs() >= tol { x + d } else { x + tol.copysign(d) };
+        let fu = f(u)?;
+        if fu <= fx {
+            if u < x { b = x } else { a = x }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x { a = u } else { b = u }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    Ok(x)
 }
 
 /// Where the least damping ratio first falls below a threshold.
@@ -383,6 +420,30 @@ mod tests {
         fn state_matrix(&self, v: f64) -> DMatrix<f64> {
             let z = 0.1 + (v - 0.537).powi(2);
             DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, -2.0 * z])
+        }
+    }
+
+    #[test]
+    fn brents_minimiser_finds_smooth_and_kinked_minima_in_few_evaluations() {
+        // A smooth minimum (parabolic steps) and a kink, max of two lines (golden-section steps).
+        for (f, at, budget) in [
+            ((|x: f64| (x - 0.537).powi(2) + 0.1) as fn(f64) -> f64, 0.537, 30),
+            (|x: f64| (0.3 - 0.1 * x).max(0.02 * x - 0.2), 25.0 / 6.0, 60),
+        ] {
+            let mut calls = 0;
+            let x = minimise(
+                |x| {
+                    calls += 1;
+                    Ok(f(x))
+                },
+                0.0,
+                10.0,
+                1e-9,
+                200,
+            )
+            .unwrap();
+            assert!((x - at).abs() <= 1e-6 * at, "minimum at {x}, expected {at}");
+            assert!(calls <= budget, "{calls} evaluations");
         }
     }
 

@@ -76,8 +76,9 @@ fn eigenpairs_reconstruct_graded_and_large_matrices() {
 #[test]
 fn small_solver_agrees_with_nalgebra_schur() {
     let mut rng = Rng::new(0x5eed_0003);
-    for n in 1..=8 {
-        for _ in 0..60 {
+    // Every unrolled order, and the shared 32 × 32 array at the assembled vehicles' 12 and 28 and its ends.
+    for n in (1..=8).chain([9, 12, 28, 32]) {
+        for _ in 0..if n <= 8 { 60 } else { 15 } {
             let a = &rng.matrix(n) * rng.range(0.1, 100.0);
             let ours = eigenvalues(&a).unwrap();
             let reference: Vec<Complex64> = Schur::new(a.clone()).complex_eigenvalues().iter().copied().collect();
