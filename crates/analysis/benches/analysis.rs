@@ -5,8 +5,8 @@
 //! Run briefly: `cargo bench -p analysis --bench analysis -- --warm-up-time 1 --measurement-time 2`.
 
 use analysis::{Analyzer, AssemblyAnalyzer};
-use raildyn::Vehicle;
 use criterion::{Criterion, criterion_main};
+use raildyn::Vehicle;
 use raildyn::vehicle::VehicleSpec;
 use std::path::Path;
 fn root() -> &'static Path {

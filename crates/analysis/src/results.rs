@@ -19,11 +19,15 @@ pub const DEFAULT_MIN_DAMPING: f64 = 0.05;
 /// sign change of the spectral abscissa to 1e-15 in `ln V`, so its error is the eigenvalues' own
 /// rounding, `ε‖A‖κ(λ)` in `Re λ`, divided by the crossing slope `|∂Re λ/∂V|·V` — about 1e-13 for the
 /// example vehicles. Measured on the random sample (`cargo test -p raildyn --release --test
-/// assemblies -- --ignored --nocapture`, 15 Dec 2026): 1,000 flexible bogies agree to 1.2e-11, but
-/// 1,000 two-axle vehicles only to 7.0e-10 — one vehicle of that sample leaves a margin of 1.4, not the
-/// hundred the flexible bogies leave (its eigenvalue crossing is ill-conditioned; not yet analysed) — and
-/// the 50 bogie vehicles agree to 8.2e-12 (on 5 of them the QR iteration stalled until it was allowed to
-/// deflate at 4ᵏε, `numeric::eigenvalues`). A different crossing, a missed
+/// assemblies -- --ignored --nocapture`, 15 Dec 2026): with nalgebra's Schur decomposition (no balancing)
+/// for the 12 × 12 state matrices, 1,000 flexible bogies agreed to 1.2e-11 and 1,000 two-axle vehicles
+/// only to 7.0e-10, a margin of 1.4; since the eigenvalues of matrices up to 32 × 32 come from the
+/// balanced Hessenberg/Francis QR (`numeric::eigenvalues`: the state matrix's entries span many orders
+/// of magnitude, `M⁻¹K` against the identity, and balancing by powers of 2 shrinks the `ε‖A‖` rounding
+/// of the real parts), the same samples agree to 4.4e-13 (flexible bogies, vehicle #592) and 2.7e-13
+/// (two-axle vehicles, #798; test profile, 111 s), a margin of more than 2,000. The 50 bogie vehicles agreed to 8.2e-12 with
+/// nalgebra's solver (on 5 of them the QR iteration stalled until it was allowed to deflate at 4ᵏε);
+/// they were not re-run with the stack solver. A different crossing, a missed
 /// one or a wrong branch differs by many orders more. It is also the tolerance of the ledger's
 /// Hurwitz-vs-eigenvalue cross-check.
 pub const CRITICAL_SPEED_AGREEMENT: f64 = 1e-9;

@@ -334,7 +334,11 @@ fn the_eigenvalue_only_analysis_agrees_with_the_exact_critical_speed() {
         let quick = e.analyzer.analyze_eigenvalues(&e.vehicle, &options).expect("analysis");
         let exact = e.analysis.critical_speed.expect("every example hunts");
         let eigen = quick.critical_speed_eigen.expect("the scan finds it");
-        assert!(((eigen - exact) / exact).abs() <= analysis::CRITICAL_SPEED_AGREEMENT, "{}: {eigen} vs {exact}", e.file);
+        assert!(
+            ((eigen - exact) / exact).abs() <= analysis::CRITICAL_SPEED_AGREEMENT,
+            "{}: {eigen} vs {exact}",
+            e.file
+        );
         assert_eq!(quick.critical_speed, None, "{}: the exact value was not computed", e.file);
         assert_eq!(quick.trusted_critical_speed, Some(eigen), "{}", e.file);
         assert_eq!(quick.trusted_method.as_deref(), Some("eigenvalues"), "{}", e.file);

@@ -207,9 +207,8 @@ impl ModalSweep {
             }));
         }
         // No resolved damping ratio at all counts as fully damped (1), above any threshold (< 1).
-        let f = |v: f64| -> Result<f64> {
-            Ok(least_damped(&checked_matrix(system, v)?)?.map_or(1.0, |x| x.0) - threshold)
-        };
+        let f =
+            |v: f64| -> Result<f64> { Ok(least_damped(&checked_matrix(system, v)?)?.map_or(1.0, |x| x.0) - threshold) };
         let (a, b) = (self.speeds[k - 1], self.speeds[k]);
         let (fa, fb) = (f(a)?, f(b)?);
         let (b, _) = crate::critical::brent(f, (a, fa), (b, fb), None, |v| 1e-12 * v.abs(), 200)?;
@@ -269,10 +268,18 @@ fn minimise(mut f: impl FnMut(f64) -> Result<f64>, mut a: f64, mut b: f64, rtol:
         let u = if d.abs() >= tol { x + d } else { x + tol.copysign(d) };
         let fu = f(u)?;
         if fu <= fx {
-            if u < x { b = x } else { a = x }
+            if u < x {
+                b = x
+            } else {
+                a = x
+            }
             (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
         } else {
-            if u < x { a = u } else { b = u }
+            if u < x {
+                a = u
+            } else {
+                b = u
+            }
             if fu <= fw || w == x {
                 (v, fv, w, fw) = (w, fw, u, fu);
             } else if fu <= fv || v == x || v == w {

@@ -303,7 +303,7 @@ fn agree_on_random_vehicles(kind: VehicleKind, count: usize, seed: u64) {
     let symbolic = SymbolicSystem::derive(kind).unwrap();
     let mut rng = Seeded(seed);
     let mut with_critical = 0;
-    let mut worst: f64 = 0.0;
+    let (mut worst, mut worst_index): (f64, Option<usize>) = (0.0, None);
     let mut failures = Vec::new();
     for i in 0..count {
         let vehicle = random_vehicle(kind, &mut rng);
@@ -323,7 +323,9 @@ fn agree_on_random_vehicles(kind: VehicleKind, count: usize, seed: u64) {
                 with_critical += 1;
                 let difference = relative(e.parameter, x.speed);
                 if difference < 1e-9 {
-                    worst = worst.max(difference);
+                    if difference > worst {
+                        (worst, worst_index) = (difference, Some(i));
+                    }
                 } else {
                     failures.push(format!("#{i}: eigenvalues {} vs exact {}", e.parameter, x.speed));
                 }
@@ -336,7 +338,9 @@ fn agree_on_random_vehicles(kind: VehicleKind, count: usize, seed: u64) {
         }
     }
     println!(
-        "{kind}: {count} vehicles, {with_critical} with a critical speed in range, largest relative difference {worst:e}"
+        "{kind}: {count} vehicles, {with_critical} with a critical speed in range, largest relative difference {worst:e} \
+         (vehicle #{})",
+        worst_index.map_or("none".to_owned(), |i| i.to_string())
     );
     assert!(failures.is_empty(), "{kind}: {} disagreements:\n{}", failures.len(), failures.join("\n"));
     assert!(with_critical * 2 >= count, "{kind}: only {with_critical} of {count} hunt in range");
