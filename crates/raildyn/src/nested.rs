@@ -27,8 +27,9 @@ use std::path::Path;
 
 use crate::units::{Dimension, UnitSystem, convert};
 use crate::vehicle::{
-    Problem, ProblemKind, VehicleFileError, VehicleKey, VehicleSpec, base_folder, check_value, describe_value,
-    edit_distance, is_extension_table, parse_table, quoted_list, read_name, read_number, read_vehicle_file,
+    MAX_UNKNOWN_KEYS_NAMED, Problem, ProblemKind, VehicleFileError, VehicleKey, VehicleSpec, base_folder, check_value,
+    describe_value, edit_distance, is_extension_table, parse_table, quoted_list, read_name, read_number,
+    read_vehicle_file,
 };
 use crate::wheel_rail::WheelRailSources;
 
@@ -281,7 +282,8 @@ pub enum Vehicle {
 impl Vehicle {
     /// Reads a vehicle file of any kind; `file_name` labels the messages.
     pub fn from_toml_str(text: &str, file_name: &str) -> Result<Vehicle, VehicleFileError> {
-        let error = |problems| VehicleFileError { file: file_name.to_string(), problems };
+        let error =
+            |problems| VehicleFileError { file: file_name.to_string(), problems: unknown_keys_capped(problems) };
         let mut table = parse_table(text, file_name)?;
         let kind_name = table.get("model").and_then(toml::Value::as_str);
         let kind = kind_name.and_then(VehicleKind::from_name);
@@ -459,6 +461,36 @@ impl Vehicle {
             Vehicle::Assembly(spec) => spec.symbols().into_iter().map(|(s, v)| (s.to_owned(), v)).collect(),
         }
     }
+}
+
+/// Unknown keys reported as the flat format reports them (issue #12: 40,000 unknown keys gave
+/// 40,000 copies of a table's accepted keys): the first [`MAX_UNKNOWN_KEYS_NAMED`] named, the
+/// rest counted, and each table's accepted keys listed once, so that the message stays short
+/// whatever the file holds. Every other problem is kept, in order.
+fn unknown_keys_capped(problems: Vec<Problem>) -> Vec<Problem> {
+    let mut named = 0;
+    let mut listed: Vec<String> = Vec::new();
+    let mut kept = Vec::with_capacity(problems.len().min(4 * MAX_UNKNOWN_KEYS_NAMED));
+    for mut problem in problems {
+        if matches!(problem.kind, ProblemKind::UnknownKey { .. } | ProblemKind::UnknownNestedKey { .. }) {
+            named += 1;
+            if named > MAX_UNKNOWN_KEYS_NAMED {
+                continue;
+            }
+            if let ProblemKind::UnknownNestedKey { accepted } = &problem.kind {
+                if listed.contains(accepted) {
+                    problem.kind = ProblemKind::UnknownKey { suggestion: None };
+                } else {
+                    listed.push(accepted.clone());
+                }
+            }
+        }
+        kept.push(problem);
+    }
+    if named > MAX_UNKNOWN_KEYS_NAMED {
+        kept.push(Problem::new("", ProblemKind::MoreUnknownKeys { count: named - MAX_UNKNOWN_KEYS_NAMED }));
+    }
+    kept
 }
 
 fn unknown(suggestion: Option<String>, accepted: impl FnOnce() -> String) -> ProblemKind {

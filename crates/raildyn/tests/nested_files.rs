@@ -121,3 +121,34 @@ fn flat_files_keep_working() {
         assert_eq!(vehicle, Vehicle::Paper(VehicleSpec::from_file(vehicles(name)).unwrap()));
     }
 }
+
+/// Issue #12's unknown-key flood, in the nested format: every unknown key of a table repeated that
+/// table's accepted keys, so the message grew with the file (40,000 keys: megabytes of stderr). As
+/// in the flat format, the first few are named, the rest counted, and each list of accepted keys is
+/// given once.
+#[test]
+fn many_unknown_keys_in_a_nested_file_are_named_once_and_counted() {
+    use raildyn::vehicle::MAX_UNKNOWN_KEYS_NAMED;
+    let top: String = (0..20_000).map(|i| format!("junk_top_{i} = 1\n")).collect();
+    let primary: String = (0..20_000).map(|i| format!("junk_{i} = 1\n")).collect();
+    let text = top + &coach_text().replacen("[primary]", &format!("[primary]\n{primary}"), 1);
+    assert!(text.len() < raildyn::vehicle::MAX_FILE_BYTES, "the file must pass the size limit");
+    let error = Vehicle::from_toml_str(&text, "coach.toml").unwrap_err();
+    let unknown = |p: &&raildyn::vehicle::Problem| {
+        matches!(p.kind, ProblemKind::UnknownKey { .. } | ProblemKind::UnknownNestedKey { .. })
+    };
+    let named = error.problems.iter().filter(unknown).count();
+    assert_eq!(named, MAX_UNKNOWN_KEYS_NAMED, "{error}");
+    let more: Vec<_> =
+        error.problems.iter().filter(|p| matches!(p.kind, ProblemKind::MoreUnknownKeys { .. })).collect();
+    assert_eq!(more.len(), 1, "{error}");
+    assert_eq!(more[0].kind, ProblemKind::MoreUnknownKeys { count: 40_000 - MAX_UNKNOWN_KEYS_NAMED });
+    let message = error.to_string();
+    for list in ["the accepted keys are model, units", "k_lateral, k_yaw"] {
+        assert!(message.matches(list).count() <= 1, "`{list}` is listed more than once:\n{message}");
+    }
+    assert!(message.contains("the accepted keys are"), "{message}");
+    assert!(message.len() < 6_000, "the message grows with the file: {} bytes", message.len());
+    // Every problem that is not an unknown key is still reported (none here).
+    assert!(error.problems.iter().all(|p| unknown(&p) || matches!(p.kind, ProblemKind::MoreUnknownKeys { .. })));
+}
