@@ -806,3 +806,65 @@ mod tests {
         assert!(matches!(result, Err(NumericError::RootFinderFailed { iterations: 2, .. })));
     }
 }
+
+/// Kills of cargo-mutants survivors (issue #12; docs/mutation-testing.md).
+#[cfg(test)]
+mod mutation_kills {
+    use super::*;
+
+    /// Brent keeps every iterate inside the bracket it was given: an interpolated step is taken only
+    /// if it stays within ¾ of the way to the contrapoint. The quadratic
+    /// `f(x) = −1 − (163/9)x + (190/9)x²` has f(0) = −1, f(0.9) = −0.2, f(1) = 2; from the guess 0.9
+    /// the inverse quadratic through these three points lands at 1.053, beyond the bracket `[0, 1]`.
+    /// Without the ¾ bound (only "less than half the step before last" left), brent evaluates f
+    /// there, and where f has a second root just outside the bracket it returns that root.
+    #[test]
+    fn brent_never_steps_outside_its_bracket() {
+        let inside = |x: f64| -1.0 + (-163.0 * x + 190.0 * x * x) / 9.0;
+        // The root in [0, 1] by the quadratic formula.
+        let root = (163.0 + (163.0f64 * 163.0 + 4.0 * 190.0 * 9.0).sqrt()) / 380.0;
+        // The same function inside the bracket, with a second root at 1.02 outside it.
+        let outside = |x: f64| if x <= 1.0 { inside(x) } else { 2.0 - 100.0 * (x - 1.0) };
+        for g in [&inside as &dyn Fn(f64) -> f64, &outside] {
+            let mut evaluated = Vec::new();
+            let (found, bracket) = brent(
+                |x| {
+                    evaluated.push(x);
+                    Ok(g(x))
+                },
+                (0.0, g(0.0)),
+                (1.0, g(1.0)),
+                Some(0.9),
+                |_| 1e-13,
+                100,
+            )
+            .unwrap();
+            assert!(evaluated.iter().all(|&x| x > 0.0 && x < 1.0), "evaluated outside [0, 1]: {evaluated:?}");
+            assert!((found - root).abs() < 1e-12, "{found} for the root {root}");
+            assert!(bracket.0 >= 0.0 && bracket.1 <= 1.0 && bracket.0 <= root && root <= bracket.1, "{bracket:?}");
+        }
+    }
+
+    /// Which eigenvalues matching could have confused is a question of relative distances, so it
+    /// does not depend on the time scale: multiplying every eigenvalue by s > 0 (the state matrix of
+    /// the same system in a time unit 1/s as long) must flag the same pairs. Here two eigenvalues
+    /// near 1 + i whose real parts differ by 1e-6 (a million times the 1e-12 relative tolerance)
+    /// are flagged at every scale, and a conjugate pair (equal real parts) at none.
+    #[test]
+    fn ambiguous_pairs_do_not_depend_on_the_time_scale() {
+        let c = Complex64::new;
+        let last = [c(1.0, 1.0), c(-5.0, 3.0)];
+        let matched = [c(1.0, 1.0 + 1e-6), c(1.0 + 1e-6, 1.0 + 1e-6)];
+        // A double root splitting into a conjugate pair: either could continue either branch.
+        let conjugates = [c(-0.5, 1e-6), c(-0.5, -1e-6)];
+        let conjugates_last = [c(-0.5, 0.0), c(-0.5, 0.0)];
+        // Powers of two, so that scaling is exact.
+        for s in [2f64.powi(-10), 1.0, 2f64.powi(10), 2f64.powi(23), 2f64.powi(30)] {
+            let scaled = |v: &[Complex64]| v.iter().map(|z| z * s).collect::<Vec<_>>();
+            let (l, m) = (scaled(&last), scaled(&matched));
+            assert_eq!(ambiguous_pairs(&l, &l, &m), [(0, 1)], "scale {s}");
+            let (l, m) = (scaled(&conjugates_last), scaled(&conjugates));
+            assert_eq!(ambiguous_pairs(&l, &l, &m), [], "scale {s}");
+        }
+    }
+}
