@@ -32,8 +32,10 @@ fn parse_expression(bytes: &[u8]) -> bool {
     algebra::parse(&String::from_utf8_lossy(bytes)).is_ok()
 }
 
+/// The reader `analyze` uses: any kind of vehicle, nested (`[primary]`, `[body]`, …) or flat (the
+/// paper's models, which it hands to `VehicleSpec::from_toml_str`).
 fn read_vehicle(bytes: &[u8]) -> bool {
-    raildyn::vehicle::VehicleSpec::from_toml_str(&String::from_utf8_lossy(bytes), "fuzz.toml").is_ok()
+    raildyn::Vehicle::from_toml_str(&String::from_utf8_lossy(bytes), "fuzz.toml").is_ok()
 }
 
 /// Runs `target` on `input`: `Err` with a description when it panics or is slow.
@@ -183,6 +185,10 @@ const VEHICLE_TOKENS: &[&str] = &[
     "\"imperial\"",
     "\"wheelset\"",
     "\"bogie\"",
+    "\"flexible_bogie\"",
+    "\"bogie_vehicle\"",
+    "[primary]",
+    "[body]",
     "[",
     "]",
     "[[x]]",
