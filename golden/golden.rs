@@ -32,4 +32,12 @@ fn verdicts_and_expressions_match_golden() {
              run `cargo xtask verify` and `cargo insta accept`"
         );
     }
+    // The reports hold what the snapshots do not: each check's supporting numbers (a region's
+    // fractions, a time integration's step ratio, …). `cargo xtask verify --check` compares them;
+    // so does this, so that the crates' own tests (what cargo-mutants runs) see a change in them.
+    let derivations = golden.parent().expect("workspace root").join("derivations");
+    for (path, body) in ledger::report::render(&v) {
+        let stored = std::fs::read_to_string(derivations.join(&path)).unwrap_or_default();
+        assert!(stored == body, "derivations/{path} is not what the verification writes; run `cargo xtask verify`");
+    }
 }
