@@ -68,10 +68,16 @@ fn fig4(ctx: &Context, r: &mut ClaimResult) -> Result<bool, String> {
         sig(nuc, 6),
         sig(alpha.sqrt() * vc, 6)
     ));
-    Ok(crossings.len() == 1
+    Ok(fig4_holds(&crossings, step, vc, nuc, alpha))
+}
+
+/// What Fig. 4's text says of the locus data: exactly one crossing `(v, ν)` of the imaginary axis, within
+/// one speed step of the Hurwitz v_c and within 1 % of ν_c, and √α v_c ≥ ν_c.
+fn fig4_holds(crossings: &[(f64, f64)], step: f64, vc: f64, nuc: f64, alpha: f64) -> bool {
+    crossings.len() == 1
         && (crossings[0].0 - vc).abs() < step
         && ((crossings[0].1 - nuc) / nuc).abs() < 0.01
-        && alpha.sqrt() * vc > nuc * (1.0 - 1e-9))
+        && alpha.sqrt() * vc > nuc * (1.0 - 1e-9)
 }
 
 /// Fig. 6 (text after it): extremely large variations in the creep coefficient have negligible
@@ -165,4 +171,29 @@ fn fig8(ctx: &Context, r: &mut ClaimResult) -> Result<bool, String> {
         ));
     }
     Ok(total > 0 && agree == total)
+}
+
+/// Kills of cargo-mutants survivors (issue #12; docs/mutation-testing.md).
+#[cfg(test)]
+mod mutation_kills {
+    use super::fig4_holds;
+
+    /// The crossing frequency must lie within 1 % of ν_c *relative*, whatever ν_c is: the paper's
+    /// wheelset has v_c = 0.947282, ν_c = 0.721031, α = 0.579529 (dimensionless). A crossing 1.5 %
+    /// off in frequency is refused and one 0.5 % off accepted, at ν_c and at ν_c/10 and 10 ν_c
+    /// (with α scaled so that √α v_c ≥ ν_c still holds); a second crossing, or one more than a
+    /// speed step from v_c, is refused.
+    #[test]
+    fn fig4_crossing_frequency_is_within_one_percent_relative() {
+        let (vc, step) = (0.947282, 0.01);
+        for scale in [0.1, 1.0, 10.0] {
+            let (nuc, alpha) = (0.721031 * scale, 0.579529 * scale * scale);
+            assert!(fig4_holds(&[(vc, nuc * 1.005)], step, vc, nuc, alpha), "ν_c = {nuc}");
+            assert!(fig4_holds(&[(vc, nuc * 0.995)], step, vc, nuc, alpha), "ν_c = {nuc}");
+            assert!(!fig4_holds(&[(vc, nuc * 1.015)], step, vc, nuc, alpha), "ν_c = {nuc}");
+            assert!(!fig4_holds(&[(vc, nuc * 0.985)], step, vc, nuc, alpha), "ν_c = {nuc}");
+            assert!(!fig4_holds(&[(vc, nuc), (vc + 0.5, nuc)], step, vc, nuc, alpha));
+            assert!(!fig4_holds(&[(vc + 1.5 * step, nuc)], step, vc, nuc, alpha));
+        }
+    }
 }
