@@ -29,7 +29,7 @@ fn crates_depend_only_downwards() {
         ("raildyn", &["algebra", "numeric", "contact", "profile"]),
         ("ledger", &["algebra", "numeric", "raildyn", "contact", "charts", "sigfig"]),
         ("analysis", &["algebra", "numeric", "raildyn", "charts", "sigfig"]),
-        ("hunting", &["algebra", "numeric", "raildyn", "charts", "sigfig"]),
+        ("hunting", &["algebra", "numeric", "raildyn", "profile", "charts", "sigfig"]),
     ];
     for (krate, ok) in allowed {
         for dep in workspace_dependencies(krate) {

@@ -12,7 +12,16 @@
 //! ramp_rate = 0.2                    # deceleration of the ramp-down [m/s² or ft/s²]; optional
 //! report_speeds = [50.0, 60.0]       # speeds at which the cycle is reported; optional
 //! branch_steps = 40                  # speed steps of a branch over the range; optional (4–400)
+//! wheel_rail_geometry = "linear"     # or "profiles": Δr(y), contact angles from the profile pair
+//! geometry_range_mm = 8.0            # with "profiles": the table's half-width (mm); optional
+//! geometry_step_mm = 0.05            # with "profiles": the table's step (mm); optional
 //! ```
+//!
+//! `wheel_rail_geometry = "profiles"` takes the profile pair the vehicle's wheel–rail data name
+//! (`wheel_profile_file`, `rail_profile_file` and the track) and tabulates it
+//! ([`crate::geometry`]); it needs the flange model (`flange_clearance` inside the table, which
+//! takes over before the table ends) and `creep_law = "shen_hedrick_elkins"` (the Hopf analysis
+//! adds the interpolated geometry's second-order terms to that law's, both of degree 2).
 //!
 //! Values are in the file's units. The rest of the file is read by [`raildyn::Vehicle`], which
 //! leaves this table alone.
@@ -25,6 +34,7 @@ use raildyn::units::{Dimension, UnitSystem};
 use raildyn::vehicle::{MAX_FILE_BYTES, edit_distance};
 
 use crate::creep::CreepLaw;
+use crate::geometry::{self, ProfileGeometry, WheelRailGeometry};
 use crate::model::{Flange, Nonlinearity};
 
 /// The table's name.
@@ -40,6 +50,9 @@ const KEYS: &[(&str, &str, Option<Dimension>)] = &[
     ("ramp_rate", "the deceleration of the ramp-down", None),
     ("report_speeds", "speeds at which the cycle's amplitude and frequency are reported", Some(Dimension::Speed)),
     ("branch_steps", "speed steps of a branch over the speed range", None),
+    ("wheel_rail_geometry", "the wheel–rail geometry: \"linear\" or \"profiles\"", None),
+    ("geometry_range_mm", "the half-width of the profile pair's table (mm)", None),
+    ("geometry_step_mm", "the step of the profile pair's table (mm)", None),
 ];
 
 /// The admissible `branch_steps`.
@@ -61,6 +74,8 @@ pub struct NonlinearSpec {
     pub report_speeds: Vec<f64>,
     /// Speed steps of a branch over the speed range, if given.
     pub branch_steps: Option<usize>,
+    /// The wheel–rail geometry (tabulated from the profile pair for `"profiles"`).
+    pub geometry: WheelRailGeometry,
 }
 
 /// A vehicle file with its `[nonlinear]` table.
@@ -125,7 +140,7 @@ impl HuntingVehicle {
                 ));
                 None
             }
-            Some(toml::Value::Table(entries)) => read_table(entries, units, &mut problems),
+            Some(toml::Value::Table(entries)) => read_table(entries, units, vehicle.as_ref().ok(), &mut problems),
             Some(other) => {
                 problems.push((TABLE.to_owned(), format!("wrong type: expected a table, found {}", describe(other))));
                 None
@@ -212,6 +227,7 @@ fn speeds(value: &toml::Value) -> Result<Vec<f64>, String> {
 fn read_table(
     entries: &toml::Table,
     units: Option<UnitSystem>,
+    vehicle: Option<&Vehicle>,
     problems: &mut Vec<(String, String)>,
 ) -> Option<NonlinearSpec> {
     let start = problems.len();
@@ -365,6 +381,7 @@ fn read_table(
             None
         }
     };
+    let geometry = read_geometry(entries, law, flange.flatten(), vehicle, problems);
     if problems.len() > start {
         return None;
     }
@@ -374,5 +391,112 @@ fn read_table(
         ramp_rate: ramp_rate?,
         report_speeds: report_speeds?,
         branch_steps: branch_steps?,
+        geometry: geometry?,
     })
+}
+
+/// `wheel_rail_geometry` with `geometry_range_mm` and `geometry_step_mm`; for `"profiles"` the
+/// vehicle's profile pair tabulated (only once the vehicle itself has been read without problems).
+fn read_geometry(
+    entries: &toml::Table,
+    law: Option<CreepLaw>,
+    flange: Option<Flange>,
+    vehicle: Option<&Vehicle>,
+    problems: &mut Vec<(String, String)>,
+) -> Option<WheelRailGeometry> {
+    let key = |k: &str| format!("{TABLE}.{k}");
+    let start = problems.len();
+    let profiles = match entries.get("wheel_rail_geometry") {
+        None => false,
+        Some(toml::Value::String(s)) if s == "linear" => false,
+        Some(toml::Value::String(s)) if s == "profiles" => true,
+        Some(toml::Value::String(s)) => {
+            let close = WheelRailGeometry::NAMES.iter().find(|n| edit_distance(&s.to_lowercase(), n) <= 3);
+            let hint = close.map_or(String::new(), |n| format!(" (did you mean \"{n}\"?)"));
+            problems.push((
+                key("wheel_rail_geometry"),
+                format!("unknown wheel–rail geometry {s:?}{hint}; accepted: \"linear\", \"profiles\""),
+            ));
+            false
+        }
+        Some(other) => {
+            problems.push((
+                key("wheel_rail_geometry"),
+                format!("wrong type: expected a string, found {}", describe(other)),
+            ));
+            false
+        }
+    };
+    let mut millimetres = |name: &str, default: f64, bounds: (f64, f64)| -> f64 {
+        match entries.get(name) {
+            None => default,
+            Some(_) if !profiles => {
+                problems.push((key(name), "used only with wheel_rail_geometry = \"profiles\"".into()));
+                default
+            }
+            Some(v) => match number(v) {
+                Ok(x) if (bounds.0..=bounds.1).contains(&x) => x,
+                Ok(x) => {
+                    problems.push((key(name), format!("{x:?} mm is outside {} to {} mm", bounds.0, bounds.1)));
+                    default
+                }
+                Err(e) => {
+                    problems.push((key(name), e));
+                    default
+                }
+            },
+        }
+    };
+    let range = millimetres("geometry_range_mm", geometry::DEFAULT_RANGE_MM, (0.5, 40.0));
+    let step =
+        millimetres("geometry_step_mm", geometry::DEFAULT_STEP_MM, (geometry::MIN_STEP_MM, geometry::MAX_STEP_MM));
+    if !profiles {
+        return (problems.len() == start).then_some(WheelRailGeometry::Linear);
+    }
+    if let Some(law) = law
+        && law != CreepLaw::ShenHedrickElkins
+    {
+        problems.push((
+            key("wheel_rail_geometry"),
+            format!(
+                "\"profiles\" is taken with creep_law = \"shen_hedrick_elkins\" only, not \"{law}\": the Hopf analysis \
+                 adds the interpolated geometry's second-order terms (degree 2) to that law's leading term, also of \
+                 degree 2; with the linear or cubic law they would lead instead, which it does not yet analyse"
+            ),
+        ));
+    }
+    let Some(flange) = flange else {
+        problems.push((
+            key("wheel_rail_geometry"),
+            format!(
+                "\"profiles\" needs the flange model (flange_clearance and flange_stiffness): the profile table ends at \
+                 ±{range} mm, the geometry is not extrapolated beyond it, and the flange must take over before"
+            ),
+        ));
+        return None;
+    };
+    let vehicle = vehicle?;
+    let tables = match ProfileGeometry::from_vehicle(vehicle, range, step) {
+        Ok(t) => t,
+        Err(e) => {
+            problems.push((key("wheel_rail_geometry"), format!("\"profiles\": {e}")));
+            return None;
+        }
+    };
+    // The flange must touch well inside the table: a cycle reaching the table's end has pressed
+    // the flange by the remainder.
+    if flange.clearance >= 0.9 * tables.range {
+        let unit = unit(Some(vehicle.units()), Some(Dimension::Length));
+        problems.push((
+            key("geometry_range_mm"),
+            format!(
+                "the profile table of ±{range} mm (±{}{unit}) is too short for flange_clearance = {}{unit}: the \
+                 flange must touch within 90 % of the table, so that it takes over before the table ends; give a \
+                 larger geometry_range_mm or a smaller flange_clearance",
+                sigfig::sig(tables.range, 4),
+                flange.clearance
+            ),
+        ));
+    }
+    (problems.len() == start).then(|| WheelRailGeometry::Profiles(Box::new(tables)))
 }

@@ -14,9 +14,20 @@
 //!   `y_w > δ`, `−k_f (y_w + δ)` for `y_w < −δ`, zero between; the switching surfaces are
 //!   `y_w = ±δ`, across which the force is continuous and only its slope jumps.
 //!
-//! Assumes everything raildyn's derivation assumes (small displacements, linear wheel–rail
-//! geometry with constant `λ`, no spin creep, no roll, constant speed along the track) except
-//! the linearity of the creep law and the absence of the flange.
+//! * Wheel–rail geometry ([`WheelRailGeometry`]): linear by default (constant `λ` above, and the
+//!   gravitational stiffness inside `K`, as raildyn derives them); or, from a profile pair
+//!   ([`crate::geometry`]), the longitudinal creepage `γ = −c ψ̇/V − s Δr(y_w)/(2 r₀)` and, per
+//!   wheelset, the lateral gravitational force `W F_g(y_w)/W` (from the contact angles) in place
+//!   of raildyn's `−k_g y_w`, which is then taken out of `K`. The linear system
+//!   ([`NonlinearVehicle::linear_system`]) is then raildyn's with the two-arc radii set so that
+//!   `λ = ½ Δr′(0)` and `k_g = −W (F_g/W)′(0)`: the first-order Taylor expansion of the field at
+//!   the centre. Beyond the table the functions are held at their end values and the flange model
+//!   must have taken over (a switching surface marks each end, `y_w = ±range`).
+//!
+//! Assumes everything raildyn's derivation assumes (small displacements and yaw, no spin creep,
+//! no roll degree of freedom, constant speed along the track, the contact points at `±l` whatever
+//! `y`, horizontal creep forces, equal normal loads) except the linearity of the creep law, the
+//! absence of the flange and, with profiles, the linearity of the geometry.
 
 use std::collections::BTreeMap;
 
@@ -26,6 +37,7 @@ use raildyn::system::{SymbolicSystem, VehicleSystem};
 use raildyn::{ModelError, Vehicle};
 
 use crate::creep::CreepLaw;
+use crate::geometry::{ProfileGeometry, WheelRailGeometry};
 
 /// The nonlinear parts of a vehicle: creep law, friction and flange.
 #[derive(Clone, Debug, PartialEq)]
@@ -87,6 +99,9 @@ pub struct NonlinearVehicle {
     contact_half_distance: f64,
     normal_load: f64,
     nonlinearity: Nonlinearity,
+    geometry: WheelRailGeometry,
+    /// `W`, the axle load (the gravitational force of a profile pair is `W F_g/W`).
+    axle_load: f64,
     linear: VehicleSystem,
     /// The non-zero entries `(i, k, value)` of `M⁻¹`, `C` and `K` (the matrices are sparse: `M`
     /// is diagonal for these models), for evaluating the field quickly.
@@ -122,8 +137,35 @@ impl NonlinearVehicle {
         vehicle: &Vehicle,
         nonlinearity: Nonlinearity,
     ) -> Result<NonlinearVehicle, ModelError> {
+        NonlinearVehicle::from_symbolic_with_geometry(symbolic, vehicle, nonlinearity, &WheelRailGeometry::Linear)
+    }
+
+    /// Builds the nonlinear model with the wheel–rail `geometry` (deriving its kind's equations once).
+    pub fn with_geometry(
+        vehicle: &Vehicle,
+        nonlinearity: Nonlinearity,
+        geometry: &WheelRailGeometry,
+    ) -> Result<NonlinearVehicle, ModelError> {
+        let symbolic = SymbolicSystem::derive(vehicle.kind())?;
+        NonlinearVehicle::from_symbolic_with_geometry(&symbolic, vehicle, nonlinearity, geometry)
+    }
+
+    /// Builds the nonlinear model with the wheel–rail `geometry` from an already derived symbolic
+    /// system of the vehicle's kind.
+    pub fn from_symbolic_with_geometry(
+        symbolic: &SymbolicSystem,
+        vehicle: &Vehicle,
+        nonlinearity: Nonlinearity,
+        geometry: &WheelRailGeometry,
+    ) -> Result<NonlinearVehicle, ModelError> {
         let bindings: BTreeMap<String, f64> = vehicle.symbols().into_iter().collect();
-        let linear = symbolic.evaluate_symbols(&bindings)?;
+        let contact = raildyn::model::contact_geometry(&mut Derivation::default())?;
+        let linear = match geometry {
+            WheelRailGeometry::Linear => symbolic.evaluate_symbols(&bindings)?,
+            WheelRailGeometry::Profiles(tables) => {
+                symbolic.evaluate_symbols(&taylor_bindings(&contact, &bindings, tables)?)?
+            }
+        };
         let mut without_creep = bindings.clone();
         without_creep.insert("f".into(), 0.0);
         without_creep.insert("f_p".into(), 0.0);
@@ -135,13 +177,16 @@ impl NonlinearVehicle {
             return Err(ModelError::Form("the suspension depends on the speed".into()));
         }
         let mass = suspension.mass().clone();
+        let mut stiffness = stiffness;
         let mass_inverse = mass
             .clone()
             .cholesky()
             .ok_or_else(|| ModelError::Form("the mass matrix is not positive definite".into()))?
             .inverse();
-        let contact = raildyn::model::contact_geometry(&mut Derivation::default())?;
         let conicity = raildyn::evaluate::evaluate(&contact.conicity, &bindings)?;
+        // With a profile pair the gravitational force is rebuilt from the contact angles: take
+        // raildyn's linear −k_g y_w (y_w = y + aψ of each wheelset) out of K.
+        let gravitational_stiffness = raildyn::evaluate::evaluate(&contact.gravitational_stiffness, &bindings)?;
         let mut wheels = Vec::new();
         let mut axles = Vec::new();
         for body in &symbolic.model.assembly.bodies {
@@ -156,6 +201,13 @@ impl NonlinearVehicle {
                 } else {
                     body.description.clone()
                 };
+                if matches!(geometry, WheelRailGeometry::Profiles(_)) {
+                    for (i, wi) in [(body.lateral, 1.0), (body.yaw, offset)] {
+                        for (j, wj) in [(body.lateral, 1.0), (body.yaw, offset)] {
+                            stiffness[(i, j)] -= gravitational_stiffness * wi * wj;
+                        }
+                    }
+                }
                 axles.push(Axle { lateral: body.lateral, yaw: body.yaw, offset, name });
             }
         }
@@ -173,6 +225,8 @@ impl NonlinearVehicle {
             contact_half_distance: bound(&bindings, "l")?,
             normal_load: bound(&bindings, "W")? / 2.0,
             nonlinearity,
+            geometry: geometry.clone(),
+            axle_load: bound(&bindings, "W")?,
             linear,
             sparse: [Vec::new(), Vec::new(), Vec::new()],
         };
@@ -205,6 +259,19 @@ impl NonlinearVehicle {
     /// The nonlinear parts.
     pub fn nonlinearity(&self) -> &Nonlinearity {
         &self.nonlinearity
+    }
+
+    /// The wheel–rail geometry.
+    pub fn geometry(&self) -> &WheelRailGeometry {
+        &self.geometry
+    }
+
+    /// The profile pair's tables, if the geometry is from profiles.
+    fn profiles(&self) -> Option<&ProfileGeometry> {
+        match &self.geometry {
+            WheelRailGeometry::Linear => None,
+            WheelRailGeometry::Profiles(tables) => Some(tables),
+        }
     }
 
     /// The same vehicle with other nonlinear parts.
@@ -244,12 +311,24 @@ impl NonlinearVehicle {
         let (y, psi) = (wheel.lateral, wheel.yaw);
         let (a, s) = (wheel.offset, wheel.side);
         let c = s * self.contact_half_distance;
-        let spin = s * self.conicity / self.rolling_radius;
+        // The rolling-radius term −s Δr(y_w)/(2 r₀) and its slope (−spin): 2λ y_w when linear.
+        let (radius_term, spin) = match self.profiles() {
+            None => (None, s * self.conicity / self.rolling_radius),
+            Some(tables) => {
+                let g = tables.held(x[y] + a * x[psi]);
+                let half = 0.5 * s / self.rolling_radius;
+                (Some(-half * g.delta_r), half * g.delta_r_slope)
+            }
+        };
         let longitudinal = [(y, -spin), (psi, -spin * a), (n + psi, -c / speed)];
         let lateral = [(psi, -1.0), (n + y, 1.0 / speed), (n + psi, a / speed)];
         let value = |terms: &[(usize, f64); 3]| terms.iter().map(|(i, k)| k * x[*i]).sum::<f64>();
+        let gamma_x = match radius_term {
+            None => value(&longitudinal),
+            Some(term) => term - c * x[n + psi] / speed,
+        };
         CreepageMap {
-            gamma: [value(&longitudinal), value(&lateral)],
+            gamma: [gamma_x, value(&lateral)],
             by_state: [longitudinal, lateral],
             // Only the velocity terms carry 1/V.
             by_speed: [c * x[n + psi] / (speed * speed), -(x[n + y] + a * x[n + psi]) / (speed * speed)],
@@ -283,14 +362,43 @@ impl NonlinearVehicle {
 
     /// The leading nonlinear term of the generalised creep forces (the law's lowest-order
     /// correction at every wheel), homogeneous of degree [`CreepLaw::leading_degree`] in `x`.
+    ///
+    /// With a profile pair, the geometry's own second-order terms are added: the interpolant's
+    /// pieces at the centre give `Δr = 2λ y + c₂^± y² + …` and `F_g/W = −(k_g/W) y + g₂^± y² + …`
+    /// (`±` the side of `y`; they do not vanish, as the cubic pieces on either side of a table point
+    /// differ), of degree 2 like the Shen–Hedrick–Elkins law's correction; the creepages are taken
+    /// at first order (the Taylor model's), so the result is homogeneous of degree 2 in `x` for
+    /// every amplitude, inside the table or not.
     pub fn leading_creep_correction(&self, x: &[f64], speed: f64) -> Vec<f64> {
         let mut q = vec![0.0; self.coordinate_count()];
         let limit = self.nonlinearity.friction_coefficient * self.normal_load;
+        let Some(tables) = self.profiles() else {
+            for wheel in &self.wheels {
+                let map = self.creepages(wheel, x, speed);
+                let linear = [-self.creep[0] * map.gamma[0], -self.creep[1] * map.gamma[1]];
+                let correction = self.nonlinearity.creep_law.leading_correction(linear, limit);
+                self.add_virtual_work(wheel, correction, &mut q);
+            }
+            return q;
+        };
+        let zero = vec![0.0; x.len()];
         for wheel in &self.wheels {
-            let map = self.creepages(wheel, x, speed);
-            let linear = [-self.creep[0] * map.gamma[0], -self.creep[1] * map.gamma[1]];
-            let correction = self.nonlinearity.creep_law.leading_correction(linear, limit);
+            let map = self.creepages(wheel, &zero, speed);
+            let gamma = map.by_state.map(|terms| terms.iter().map(|(i, k)| k * x[*i]).sum::<f64>());
+            let linear = [-self.creep[0] * gamma[0], -self.creep[1] * gamma[1]];
+            let mut correction = self.nonlinearity.creep_law.leading_correction(linear, limit);
+            let y = x[wheel.lateral] + wheel.offset * x[wheel.yaw];
+            let (c2, _) = tables.second_order_at_centre(y >= 0.0);
+            // δγ = −s c₂ y²/(2 r₀), through the linear creep coefficient.
+            correction[0] += self.creep[0] * wheel.side * c2 * y * y / (2.0 * self.rolling_radius);
             self.add_virtual_work(wheel, correction, &mut q);
+        }
+        for axle in &self.axles {
+            let y = self.axle_displacement(axle, x);
+            let (_, g2) = tables.second_order_at_centre(y >= 0.0);
+            let force = self.axle_load * g2 * y * y;
+            q[axle.lateral] += force;
+            q[axle.yaw] += axle.offset * force;
         }
         q
     }
@@ -325,10 +433,24 @@ impl NonlinearVehicle {
         &self.mass_inverse
     }
 
-    /// The flange force on `axle` at state `x` and its slope `∂F/∂y_w`.
+    /// The lateral force on `axle` from the rails beside the creep forces (the flange's, and with a
+    /// profile pair the gravitational force) at state `x`, and its slope `∂F/∂y_w`.
     fn flange_force(&self, axle: &Axle, x: &[f64]) -> (f64, f64) {
-        let Some(flange) = self.nonlinearity.flange else { return (0.0, 0.0) };
         let y = self.axle_displacement(axle, x);
+        let (gravity, gravity_slope) = match self.profiles() {
+            None => (0.0, 0.0),
+            Some(tables) => {
+                let g = tables.held(y);
+                (self.axle_load * g.gravity, self.axle_load * g.gravity_slope)
+            }
+        };
+        let (force, slope) = self.flange_contact(y);
+        (force + gravity, slope + gravity_slope)
+    }
+
+    /// The flange contact force at axle displacement `y` and its slope.
+    fn flange_contact(&self, y: f64) -> (f64, f64) {
+        let Some(flange) = self.nonlinearity.flange else { return (0.0, 0.0) };
         if y > flange.clearance {
             (-flange.stiffness * (y - flange.clearance), -flange.stiffness)
         } else if y < -flange.clearance {
@@ -458,18 +580,74 @@ impl VectorField for NonlinearVehicle {
         }
     }
 
+    /// Two surfaces per wheelset for the flange (`y_w = ±δ`), then, with a profile pair, two per
+    /// wheelset at the table's ends (`y_w = ±range`, where the geometry's slopes stop).
     fn switching_count(&self) -> usize {
-        if self.nonlinearity.flange.is_some() { 2 * self.axles.len() } else { 0 }
+        let flange = if self.nonlinearity.flange.is_some() { 2 * self.axles.len() } else { 0 };
+        let table = if self.profiles().is_some() { 2 * self.axles.len() } else { 0 };
+        flange + table
     }
 
     fn switching(&self, x: &[f64], out: &mut [f64]) {
-        let Some(flange) = self.nonlinearity.flange else { return };
-        for (k, axle) in self.axles.iter().enumerate() {
-            let y = self.axle_displacement(axle, x);
-            out[2 * k] = y - flange.clearance;
-            out[2 * k + 1] = y + flange.clearance;
+        let mut k = 0;
+        for (clearance, present) in [
+            (self.nonlinearity.flange.map_or(0.0, |f| f.clearance), self.nonlinearity.flange.is_some()),
+            (self.profiles().map_or(0.0, |t| t.range), self.profiles().is_some()),
+        ] {
+            if !present {
+                continue;
+            }
+            for axle in &self.axles {
+                let y = self.axle_displacement(axle, x);
+                out[k] = y - clearance;
+                out[k + 1] = y + clearance;
+                k += 2;
+            }
         }
     }
+}
+
+/// The bindings of the first-order Taylor model of a profile pair: the two-arc radii `R`, `R′` set
+/// so that raildyn's `λ = Rδ₀/(R − R′)` is `½ Δr′(0)` and its gravitational stiffness is
+/// `k_g = −W (F_g/W)′(0)` (δ₀ as the file gives it), checked by evaluating both.
+fn taylor_bindings(
+    contact: &raildyn::model::Contact,
+    bindings: &BTreeMap<String, f64>,
+    tables: &ProfileGeometry,
+) -> Result<BTreeMap<String, f64>, ModelError> {
+    let centre = tables
+        .at(0.0)
+        .ok_or_else(|| ModelError::Form(format!("the profile table of {} does not hold y = 0", tables.pair)))?;
+    let lambda = 0.5 * centre.delta_r_slope;
+    let weight = bound(bindings, "W")?;
+    let stiffness = -weight * centre.gravity_slope;
+    let original = raildyn::evaluate::evaluate(&contact.gravitational_stiffness, bindings)?;
+    let delta0 = bound(bindings, "delta0")?;
+    if !(lambda.is_finite() && lambda > 0.0 && stiffness.is_finite() && stiffness > 0.0 && delta0 > 0.0) {
+        return Err(ModelError::Form(format!(
+            "{} at the centre: λ = ½ dΔr/dy = {lambda:e} and k_g/W = {:e} per length unit; the linear model at the \
+             centre needs both positive",
+            tables.pair,
+            stiffness / weight
+        )));
+    }
+    // raildyn's k_g is inversely proportional to R − R′ (W/(R − R′)).
+    let gap = bound(bindings, "R")? - bound(bindings, "R_p")?;
+    let new_gap = gap * original / stiffness;
+    let tread = lambda * new_gap / delta0;
+    let mut out = bindings.clone();
+    out.insert("R".into(), tread);
+    out.insert("R_p".into(), tread - new_gap);
+    let check = [
+        (raildyn::evaluate::evaluate(&contact.conicity, &out)?, lambda),
+        (raildyn::evaluate::evaluate(&contact.gravitational_stiffness, &out)?, stiffness),
+    ];
+    if !check.iter().all(|(got, want)| (got - want).abs() <= 1e-12 * want.abs()) {
+        return Err(ModelError::Form(format!(
+            "the Taylor model's two-arc radii do not reproduce λ and k_g: {check:?}"
+        )));
+    }
+    Ok(out)
 }
 
 /// The linear critical speed of the vehicle's linear system on `[lower, upper]` (file units), by

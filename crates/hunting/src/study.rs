@@ -101,7 +101,8 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
                     `cargo xtask analyze`, or give a saturating creep law or a flange)"
             .into());
     }
-    let vehicle = NonlinearVehicle::new(&file.vehicle, nonlinearity.clone()).map_err(|e| e.to_string())?;
+    let vehicle = NonlinearVehicle::with_geometry(&file.vehicle, nonlinearity.clone(), &spec.geometry)
+        .map_err(|e| e.to_string())?;
     let upper = 100.0 * file.vehicle.reference_speed();
     let (vc, omega) = linear_critical_speed(&vehicle, upper * 1e-4, upper)
         .map_err(|e| e.to_string())?
