@@ -14,6 +14,7 @@
 
 use hunting::{HuntingVehicle, NonlinearVehicle, WheelRailGeometry};
 use numeric::{DMatrix, DVector, SpeedDependentSystem, VectorField};
+use profile::standard::{circular_arcs, to_csv};
 use std::path::{Path, PathBuf};
 
 fn vehicles() -> PathBuf {
@@ -77,28 +78,12 @@ const GAUGE: f64 = 1435.0;
 const B2B: f64 = 1360.0;
 const DEPTH: f64 = 14.0;
 
-/// The two circular arcs of `crates/raildyn/tests/profile_pairs.rs` (tread R touching the rail head
-/// R′ at `delta0`), as point profiles every `spacing` mm, in `dir`.
+/// The two circular arcs (tread R touching the rail head R′ at `delta0`) as point profiles every
+/// `spacing` mm, in `dir`.
 fn write_arcs(dir: &Path, delta0: f64, spacing: f64) {
-    let grid = |from: f64, to: f64| {
-        let n = ((to - from) / spacing).round() as i64;
-        (0..=n).map(move |k| from + k as f64 * spacing)
-    };
-    let mut rail = String::from("y_mm,z_mm\n");
-    for y in grid(-70.0, 70.0) {
-        rail.push_str(&format!("{y},{}\n", (R_RAIL * R_RAIL - y * y).sqrt() - R_RAIL));
-    }
-    let y_gauge = -(R_RAIL * R_RAIL - (R_RAIL - DEPTH).powi(2)).sqrt();
-    let p = -R_RAIL * delta0.sin();
-    let centre = (R - R_RAIL) * delta0.sin();
-    let height = |y: f64| (R * R - (y - centre).powi(2)).sqrt();
-    let u_contact = 0.5 * (GAUGE - B2B) + p - y_gauge;
-    let mut wheel = String::from("y_mm,z_mm\n");
-    for u in grid(u_contact - 30.0, u_contact + 30.0) {
-        wheel.push_str(&format!("{u},{}\n", height(u - u_contact + p) - height(p)));
-    }
-    std::fs::write(dir.join("wheel.csv"), wheel).expect("write");
-    std::fs::write(dir.join("rail.csv"), rail).expect("write");
+    let arcs = circular_arcs(R, R_RAIL, delta0, GAUGE, B2B, DEPTH, spacing).expect("arcs");
+    std::fs::write(dir.join("wheel.csv"), to_csv(&arcs.wheel, "tread arc")).expect("write");
+    std::fs::write(dir.join("rail.csv"), to_csv(&arcs.rail, "rail head arc")).expect("write");
 }
 
 fn arcs_file(dir: &Path) -> String {

@@ -190,6 +190,73 @@ fn check_spacing(spacing_mm: f64, span_mm: f64) -> Result<(), InputError> {
     }
 }
 
+/// Two circular arcs as point profiles: the geometry of a concave tread on a rail head (the
+/// two-arc model of the linear theory), for checking profile-pair results against its closed forms.
+#[derive(Clone, Debug)]
+pub struct ArcPair {
+    /// The tread arc, `z = 0` on the nominal rolling circle, `±30` mm about the central contact.
+    pub wheel: Profile,
+    /// The rail head arc, top at the origin, `y` from −70 to 70 mm.
+    pub rail: Profile,
+    /// `l`: half the distance between the two central contact points (mm), from the construction.
+    pub half_contact_distance_mm: f64,
+}
+
+/// The tread arc of radius `R` (`tread_radius_mm`) touching the rail head arc of radius `R′`
+/// (`rail_head_radius_mm`, `R′ < R`) at the contact angle `δ₀` (`contact_angle`, radians), both
+/// sampled every `spacing_mm` in the frames of [`crate::geometry`], for a track of gauge
+/// `gauge_mm` measured `gauge_depth_mm` below the rail top and wheels `back_to_back_mm` apart.
+///
+/// Construction: the rail's contact point lies at `p = −R′ sin δ₀` across the head, the tread's
+/// centre at `(R − R′) sin δ₀` from the rail's, so the arcs share their normal there; the wheel's
+/// contact point lies `(gauge − back_to_back)/2 + p − y_g` from its inner face, `y_g` the gauge
+/// point of the head.
+///
+/// # Errors
+/// Radii not positive or `R ≤ R′`, `δ₀` outside `(−π/2, π/2)`, a gauge depth beyond the head
+/// (`0 ≤ depth < R′`), or a spacing that gives no positive grid of at most 100,000 points.
+pub fn circular_arcs(
+    tread_radius_mm: f64,
+    rail_head_radius_mm: f64,
+    contact_angle: f64,
+    gauge_mm: f64,
+    back_to_back_mm: f64,
+    gauge_depth_mm: f64,
+    spacing_mm: f64,
+) -> Result<ArcPair, InputError> {
+    let (r, rr) = (tread_radius_mm, rail_head_radius_mm);
+    let refuse = |message: String| InputError { source: "circular arcs".into(), line: None, message };
+    if !(rr > 0.0 && r > rr && r.is_finite()) {
+        return Err(refuse(format!("the tread radius {r} mm must exceed the rail head radius {rr} mm > 0")));
+    }
+    if contact_angle.is_nan() || contact_angle.abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(refuse(format!("the contact angle {contact_angle} rad is not within (−π/2, π/2)")));
+    }
+    if !((0.0..rr).contains(&gauge_depth_mm) && gauge_mm.is_finite() && back_to_back_mm.is_finite()) {
+        return Err(refuse(format!(
+            "a gauge of {gauge_mm} mm at {gauge_depth_mm} mm depth on a {rr} mm head with back-to-back {back_to_back_mm} mm is no track"
+        )));
+    }
+    check_spacing(spacing_mm, 140.0)?;
+    let grid = |from: f64, to: f64| {
+        let n = ((to - from) / spacing_mm).round() as i64;
+        (0..=n).map(move |k| from + k as f64 * spacing_mm)
+    };
+    let rail: Vec<(f64, f64)> = grid(-70.0, 70.0).map(|y| (y, (rr * rr - y * y).max(0.0).sqrt() - rr)).collect();
+    let y_gauge = -(rr * rr - (rr - gauge_depth_mm).powi(2)).sqrt();
+    let p = -rr * contact_angle.sin();
+    let centre = (r - rr) * contact_angle.sin();
+    let height = |y: f64| (r * r - (y - centre).powi(2)).sqrt();
+    let u_contact = 0.5 * (gauge_mm - back_to_back_mm) + p - y_gauge;
+    let wheel: Vec<(f64, f64)> =
+        grid(u_contact - 30.0, u_contact + 30.0).map(|u| (u, height(u - u_contact + p) - height(p))).collect();
+    Ok(ArcPair {
+        wheel: Profile::from_points(&wheel)?,
+        rail: Profile::from_points(&rail)?,
+        half_contact_distance_mm: 0.5 * gauge_mm + p - y_gauge,
+    })
+}
+
 /// A profile as the CSV `y_mm,z_mm` that [`Profile::parse`] reads, `comment` lines first (`# `
 /// prefixed), values with 12 significant digits.
 pub fn to_csv(profile: &Profile, comment: &str) -> String {

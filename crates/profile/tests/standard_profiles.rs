@@ -70,3 +70,21 @@ fn the_shipped_files_are_what_the_generators_write() {
         Profile::parse(&shipped, name).expect("readable by the profile reader");
     }
 }
+
+#[test]
+fn circular_arcs_that_are_no_tread_on_a_rail_head_are_refused() {
+    let ok = standard::circular_arcs(300.0, 150.0, 0.05, 1435.0, 1360.0, 14.0, 0.5).expect("a valid pair");
+    // l from the construction: half the gauge, less the contact's offset from the gauge point.
+    assert!(ok.half_contact_distance_mm > 700.0 && ok.half_contact_distance_mm < 1435.0 / 2.0 + 70.0);
+    for (r, rr, delta, depth, spacing, word) in [
+        (150.0, 150.0, 0.05, 14.0, 0.5, "must exceed"),
+        (300.0, -1.0, 0.05, 14.0, 0.5, "must exceed"),
+        (300.0, 150.0, 2.0, 14.0, 0.5, "contact angle"),
+        (300.0, 150.0, f64::NAN, 14.0, 0.5, "contact angle"),
+        (300.0, 150.0, 0.05, 160.0, 0.5, "no track"),
+        (300.0, 150.0, 0.05, 14.0, 0.0, "spacing"),
+    ] {
+        let e = standard::circular_arcs(r, rr, delta, 1435.0, 1360.0, depth, spacing).expect_err("refused");
+        assert!(e.message.contains(word), "{r} {rr} {delta} {depth} {spacing}: {}", e.message);
+    }
+}

@@ -4,6 +4,7 @@
 //! `tread_radius`, `rail_head_radius`, `contact_angle` and `contact_half_distance` (to the O(δ₀²)
 //! that the paper's linear two-arc forms neglect), and every misuse is refused naming the key.
 
+use profile::standard::{circular_arcs, to_csv};
 use raildyn::vehicle::ProblemKind;
 use raildyn::{ConicitySource, Vehicle};
 use std::path::{Path, PathBuf};
@@ -25,26 +26,11 @@ const DEPTH: f64 = 14.0; // the gauge point, EN 13848-1
 /// `spacing` mm, written as `wheel.csv`, `rail.csv` in `dir`; returns l, half the distance between
 /// the central contact points (mm), from the construction.
 fn write_arcs(dir: &Path, delta0: f64, spacing: f64) -> f64 {
-    let grid = |from: f64, to: f64| {
-        let n = ((to - from) / spacing).round() as i64;
-        (0..=n).map(move |k| from + k as f64 * spacing)
-    };
-    let mut rail = String::from("# rail head arc\ny_mm,z_mm\n");
-    for y in grid(-70.0, 70.0) {
-        rail.push_str(&format!("{y},{}\n", (R_RAIL * R_RAIL - y * y).sqrt() - R_RAIL));
-    }
-    let y_gauge = -(R_RAIL * R_RAIL - (R_RAIL - DEPTH).powi(2)).sqrt();
-    let p = -R_RAIL * delta0.sin();
-    let centre = (R - R_RAIL) * delta0.sin();
-    let height = |y: f64| (R * R - (y - centre).powi(2)).sqrt();
-    let u_contact = 0.5 * (GAUGE - B2B) + p - y_gauge;
-    let mut wheel = String::from("# tread arc, z = 0 on the nominal rolling circle\ny_mm,z_mm\n");
-    for u in grid(u_contact - 30.0, u_contact + 30.0) {
-        wheel.push_str(&format!("{u},{}\n", height(u - u_contact + p) - height(p)));
-    }
-    std::fs::write(dir.join("wheel.csv"), wheel).expect("write");
-    std::fs::write(dir.join("rail.csv"), rail).expect("write");
-    0.5 * GAUGE + p - y_gauge
+    let arcs = circular_arcs(R, R_RAIL, delta0, GAUGE, B2B, DEPTH, spacing).expect("arcs");
+    std::fs::write(dir.join("wheel.csv"), to_csv(&arcs.wheel, "tread arc, z = 0 on the nominal rolling circle"))
+        .expect("write");
+    std::fs::write(dir.join("rail.csv"), to_csv(&arcs.rail, "rail head arc")).expect("write");
+    arcs.half_contact_distance_mm
 }
 
 /// A nested SI wheelset; `contact` is the `[wheel_rail]` lines that state the geometry.
