@@ -313,3 +313,35 @@ fn the_most_sensitive_parameter_is_one_the_file_gives() {
     let largest = candidates.iter().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).expect("some");
     assert_eq!(key, largest.0, "{line} vs {candidates:?}");
 }
+
+#[test]
+fn a_nested_kalker_vehicle_reports_its_sensitivity_to_youngs_modulus_as_a_finite_difference_gives_it() {
+    let dir = scratch("nested-modulus");
+    let text = std::fs::read_to_string(root().join("vehicles/flexible-bogie.toml")).expect("vehicle");
+    let with_modulus = |e: f64| -> String {
+        text.lines()
+            .filter(|l| !l.starts_with("creep_lateral"))
+            .map(|l| {
+                if l.starts_with("creep_longitudinal") {
+                    format!("creep = \"kalker\"\nyoungs_modulus = {e:e}\npoisson_ratio = 0.3\n")
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect()
+    };
+    let speed_and_sensitivity = |e: f64, name: &str| -> (f64, serde_json::Value) {
+        let file = dir.join(format!("{name}.toml"));
+        std::fs::write(&file, with_modulus(e)).expect("write");
+        let j = json(&dir, name, &["analyze", file.to_str().unwrap(), "--out", dir.join(name).to_str().unwrap()]);
+        (number(&j, "/critical_speed"), j)
+    };
+    let (e, h) = (2.1e11, 1e-3);
+    let (_, base) = speed_and_sensitivity(e, "base");
+    let derived = number(&base, "/wheel_rail_inputs/sensitivities/youngs_modulus");
+    let (up, _) = speed_and_sensitivity(e * (1.0 + h), "up");
+    let (down, _) = speed_and_sensitivity(e * (1.0 - h), "down");
+    let fd = (up / down).ln() / ((1.0 + h) / (1.0 - h)).ln();
+    assert!((derived - fd).abs() < 1e-6 * derived.abs().max(1.0), "derived {derived} vs central difference {fd}");
+    assert!(base.pointer("/wheel_rail_inputs/sensitivities/axle_load").is_some());
+}

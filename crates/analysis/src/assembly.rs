@@ -287,6 +287,8 @@ impl AssemblyAnalyzer {
             (ModalResults::default(), None)
         };
         let damped = spec.keyed_values().iter().any(|(key, _, v)| key.contains(".c_") && *v != 0.0);
+        // The sensitivities to the contact's own inputs (E, the load through f and f′, λ, ε) for the JSON.
+        let wheel_rail_inputs = vehicle.wheel_rail_sources().clone().with_sensitivities(&sensitivities);
         let a = Analysis {
             critical_speed: found.critical_speed,
             critical_speed_bracket: found.critical_speed_bracket,
@@ -321,7 +323,7 @@ impl AssemblyAnalyzer {
                 modal,
                 options,
                 critical_mode,
-                vehicle.wheel_rail_sources().clone(),
+                wheel_rail_inputs,
             )
         };
         if let Some(name) = a.non_finite() {

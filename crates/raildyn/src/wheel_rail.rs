@@ -81,6 +81,15 @@ pub struct WheelRailSources {
     pub sensitivities: std::collections::BTreeMap<String, f64>,
 }
 
+/// How nested vehicle files name a `[wheel_rail]` key in their sensitivities (`wheel_rail.axle_load`).
+const NESTED_PREFIX: &str = "wheel_rail.";
+
+/// The `[wheel_rail]` key a sensitivity belongs to: flat files name it bare, nested files with
+/// [`NESTED_PREFIX`].
+fn wheel_rail_key(key: &str) -> &str {
+    key.strip_prefix(NESTED_PREFIX).unwrap_or(key)
+}
+
 /// Where f and f′ came from.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 #[serde(tag = "source", rename_all = "snake_case")]
@@ -903,7 +912,7 @@ impl WheelRailSources {
         &self,
         s: &std::collections::BTreeMap<String, f64>,
     ) -> std::collections::BTreeMap<String, f64> {
-        let get = |key: VehicleKey| s.get(key.name()).copied();
+        let get = |key: VehicleKey| s.iter().find(|(k, _)| wheel_rail_key(k) == key.name()).map(|(_, v)| *v);
         let mut out = std::collections::BTreeMap::new();
         if let (CreepSource::Kalker(_), Some(s_f), Some(s_fp), Some(s_w)) =
             (&self.creep, get(VehicleKey::CreepLongitudinal), get(VehicleKey::CreepLateral), get(VehicleKey::AxleLoad))
@@ -952,8 +961,10 @@ impl WheelRailSources {
     ) -> std::collections::BTreeMap<String, f64> {
         let computed = self.computed_keys();
         let mut out: std::collections::BTreeMap<String, f64> =
-            s.iter().filter(|(k, _)| !computed.contains(&k.as_str())).map(|(k, v)| (k.clone(), *v)).collect();
-        out.extend(self.sensitivities.iter().map(|(k, v)| (k.clone(), *v)));
+            s.iter().filter(|(k, _)| !computed.contains(&wheel_rail_key(k))).map(|(k, v)| (k.clone(), *v)).collect();
+        // Named as `s` names its keys: `axle_load`'s total sensitivity replaces its direct one.
+        let prefix = if s.keys().any(|k| k.starts_with(NESTED_PREFIX)) { NESTED_PREFIX } else { "" };
+        out.extend(self.sensitivities.iter().map(|(k, v)| (format!("{prefix}{k}"), *v)));
         out
     }
 

@@ -160,3 +160,33 @@ fn a_delta_r_table_of_two_arcs_gives_back_their_contact_angle() {
         assert!((spec.contact_angle() / delta0 - 1.0).abs() < delta0 * delta0, "{} vs {delta0}", spec.contact_angle());
     }
 }
+
+/// A nested vehicle names its `[wheel_rail]` keys `wheel_rail.<key>` in its sensitivities: the
+/// contact's own sensitivities come from those, and the computed f, f′ give way to E.
+#[test]
+fn a_nested_vehicle_gets_the_contacts_sensitivities_from_its_prefixed_keys() {
+    let text = std::fs::read_to_string(root().join("vehicles/flexible-bogie.toml")).expect("vehicle");
+    let text =
+        replace_line(&text, "creep_longitudinal", "creep = \"kalker\"\nyoungs_modulus = 2.1e11\npoisson_ratio = 0.3");
+    let text = replace_line(&text, "creep_lateral", "");
+    let vehicle = Vehicle::from_toml_str(&text, "flexible-kalker.toml").expect("a nested Kalker vehicle");
+    let sources = vehicle.wheel_rail_sources();
+    assert!(matches!(sources.creep, CreepSource::Kalker(_)));
+    let s: std::collections::BTreeMap<String, f64> = [
+        ("wheel_rail.creep_longitudinal", 0.9),
+        ("wheel_rail.creep_lateral", 0.6),
+        ("wheel_rail.axle_load", -0.2),
+        ("frame.mass", 0.1),
+    ]
+    .iter()
+    .map(|(k, v)| (k.to_string(), *v))
+    .collect();
+    let contact = sources.contact_sensitivities(&s);
+    // S_E = (S_f + S_f′)/3; the load also acts through f, f′ ∝ N^{2/3}.
+    assert!((contact["youngs_modulus"] - 0.5).abs() < 1e-15, "{contact:?}");
+    assert!((contact["axle_load"] - 0.8).abs() < 1e-15, "{contact:?}");
+    let file = sources.clone().with_sensitivities(&s).file_sensitivities(&s);
+    let keys: Vec<&str> = file.keys().map(String::as_str).collect();
+    assert_eq!(keys, ["frame.mass", "wheel_rail.axle_load", "wheel_rail.youngs_modulus"], "{file:?}");
+    assert!((file["wheel_rail.axle_load"] - 0.8).abs() < 1e-15);
+}
