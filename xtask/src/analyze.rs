@@ -183,39 +183,19 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
         files.push((name.into(), svg));
     }
     if let Some(sw) = &sweep {
-        // A key the contact resolution reads (youngs_modulus, …) is varied in the file as written, read
-        // under its own name so that relative profile and Δr files are found (smallest change for #10).
-        let contact_key = raildyn::wheel_rail::SWEEPABLE_KEYS.contains(&sw.key.as_str());
-        let base: toml::Table = if contact_key {
-            let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-            let table: toml::Table = text.parse().map_err(|e| format!("{e}"))?;
-            let holder = match table.get("wheel_rail") {
-                Some(toml::Value::Table(w)) => w,
-                _ => &table,
-            };
-            if !holder.contains_key(&sw.key) {
-                return Err(format!(
-                    "--sweep: `{}` is not in {}; it can be swept only where the file uses it",
-                    sw.key,
-                    file.display()
-                ));
-            }
-            table
-        } else {
-            spec.to_toml_string().parse().map_err(|e| format!("{e}"))?
-        };
-        let file_name = file.display().to_string();
+        let contact = ContactSweep::new(&file, &sw.key)?;
+        let base: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("{e}"))?;
         let quick = Options { sensitivities: false, modes: false, ..options };
         files.extend(run_sweep(sw, speed, |x, label| {
-            let mut t = base.clone();
-            let holder = match t.get_mut("wheel_rail") {
-                Some(toml::Value::Table(w)) if contact_key => w,
-                _ => &mut t,
+            let varied = match &contact {
+                Some(c) => c.vehicle_at(x),
+                None => {
+                    let mut t = base.clone();
+                    t.insert(sw.key.clone(), toml::Value::Float(x));
+                    Vehicle::from_toml_str(&t.to_string(), label).map_err(|e| e.to_string())
+                }
             };
-            holder.insert(sw.key.clone(), toml::Value::Float(x));
-            let name = if contact_key { file_name.as_str() } else { label };
-            Vehicle::from_toml_str(&t.to_string(), name)
-                .map_err(|e| e.to_string())
+            varied
                 .and_then(|v| match v {
                     Vehicle::Paper(varied) => Ok(varied),
                     Vehicle::Assembly(_) => Err("the varied file is not a wheelset or bogie".to_owned()),
@@ -235,6 +215,50 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     match (&a.disagreement, allow_disagreement) {
         (Some(d), false) => Ok(Some(d.clone())),
         _ => Ok(None),
+    }
+}
+
+/// `--sweep` of a key the contact resolution reads (`youngs_modulus`, … of
+/// [`raildyn::wheel_rail::SWEEPABLE_KEYS`]; `wheel_rail.youngs_modulus` in a nested file): the file is
+/// varied as written, not the resolved vehicle, and read under its own name so that relative profile
+/// and Δr files are found.
+struct ContactSweep {
+    file: String,
+    table: toml::Table,
+    key: String,
+}
+
+impl ContactSweep {
+    /// `None` when `key` is not a contact key; an error when the file does not give it.
+    fn new(file: &Path, key: &str) -> Result<Option<ContactSweep>, String> {
+        let bare = key.strip_prefix("wheel_rail.").unwrap_or(key);
+        if !raildyn::wheel_rail::SWEEPABLE_KEYS.contains(&bare) {
+            return Ok(None);
+        }
+        let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+        let table: toml::Table = text.parse().map_err(|e| format!("{e}"))?;
+        let holder = match table.get("wheel_rail") {
+            Some(toml::Value::Table(w)) => w,
+            _ => &table,
+        };
+        if !holder.contains_key(bare) {
+            return Err(format!(
+                "--sweep: `{key}` is not in {}; it can be swept only where the file uses it",
+                file.display()
+            ));
+        }
+        Ok(Some(ContactSweep { file: file.display().to_string(), table, key: bare.to_owned() }))
+    }
+
+    /// The vehicle of the file with the key set to `x`.
+    fn vehicle_at(&self, x: f64) -> Result<Vehicle, String> {
+        let mut t = self.table.clone();
+        let holder = match t.get_mut("wheel_rail") {
+            Some(toml::Value::Table(w)) => w,
+            _ => &mut t,
+        };
+        holder.insert(self.key.clone(), toml::Value::Float(x));
+        Vehicle::from_toml_str(&t.to_string(), &self.file).map_err(|e| e.to_string())
     }
 }
 
@@ -283,7 +307,11 @@ fn analyze_assembly(
     min_damping: f64,
 ) -> Result<Option<String>, String> {
     let Vehicle::Assembly(spec) = vehicle else { return Err("not an assembled vehicle".into()) };
-    if let Some(sw) = run.sweep {
+    let contact = match run.sweep {
+        Some(sw) => ContactSweep::new(run.file, &sw.key)?,
+        None => None,
+    };
+    if let (Some(sw), None) = (run.sweep, &contact) {
         check_assembly_key(spec, &sw.key)?;
     }
     let analyzer = AssemblyAnalyzer::new(vehicle.kind())?;
@@ -299,7 +327,11 @@ fn analyze_assembly(
     if let Some(sw) = run.sweep {
         let quick = Options { sensitivities: false, modes: false, ..options };
         files.extend(run_sweep(sw, speed, |x, label| {
-            varied_assembly(spec, &sw.key, x, label).and_then(|varied| analyzer.analyze(&varied, &quick))
+            let varied = match &contact {
+                Some(c) => c.vehicle_at(x),
+                None => varied_assembly(spec, &sw.key, x, label),
+            };
+            varied.and_then(|varied| analyzer.analyze(&varied, &quick))
         })?);
     }
     output::write_folder(run.dir, &files, "cargo xtask analyze", run.named_by)?;

@@ -344,4 +344,41 @@ fn a_nested_kalker_vehicle_reports_its_sensitivity_to_youngs_modulus_as_a_finite
     let fd = (up / down).ln() / ((1.0 + h) / (1.0 - h)).ln();
     assert!((derived - fd).abs() < 1e-6 * derived.abs().max(1.0), "derived {derived} vs central difference {fd}");
     assert!(base.pointer("/wheel_rail_inputs/sensitivities/axle_load").is_some());
+
+    // --sweep wheel_rail.youngs_modulus varies E in the file as written; its slope is the sensitivity.
+    let file = dir.join("base.toml");
+    let out = dir.join("sweep");
+    let run = xtask(&[
+        "analyze",
+        file.to_str().unwrap(),
+        "--sweep",
+        "wheel_rail.youngs_modulus=1.9e11:2.3e11:3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let table = std::fs::read_to_string(out.join("sweep-wheel_rail.youngs_modulus.md")).expect("sweep table");
+    let rows: Vec<(f64, f64)> = table
+        .lines()
+        .filter_map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            Some((cells.get(1)?.parse().ok()?, cells.get(2)?.parse().ok()?))
+        })
+        .collect();
+    assert_eq!(rows.iter().map(|r| r.0).collect::<Vec<_>>(), vec![1.9e11, 2.1e11, 2.3e11], "{table}");
+    assert!((rows[1].1 / number(&base, "/critical_speed") - 1.0).abs() < 1e-6, "{table}");
+    let slope = (rows[2].1 / rows[0].1).ln() / (rows[2].0 / rows[0].0).ln();
+    assert!((slope / derived - 1.0).abs() < 0.05, "sweep slope {slope} vs {derived}");
+    // A file that gives f and f′ has no E to sweep.
+    let run = xtask(&[
+        "analyze",
+        "vehicles/flexible-bogie.toml",
+        "--sweep",
+        "wheel_rail.youngs_modulus=1.9e11:2.3e11:3",
+        "--out",
+        dir.join("no").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{err}");
+    assert!(err.contains("wheel_rail.youngs_modulus") && err.contains("flexible-bogie.toml"), "{err}");
 }
