@@ -12,7 +12,7 @@ use crate::output;
 use charts::render_svg;
 use hunting::branch::{BranchPoint, Fold};
 use hunting::study::{HuntingStudy, RampComparison};
-use hunting::{HuntingVehicle, study};
+use hunting::{HuntingVehicle, WheelRailGeometry, study};
 use sigfig::sig;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -101,6 +101,7 @@ fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Va
         "file": file.display().to_string(),
         "units": { "length": units.0, "speed": units.1, "time": "s" },
         "creep_law": s.vehicle.nonlinearity().creep_law.name(),
+        "wheel_rail_geometry": geometry_json(s.vehicle.geometry()),
         "linear_critical_speed": number(s.linear_critical_speed),
         "linear_frequency_hz": number(s.linear_frequency / (2.0 * std::f64::consts::PI)),
         "hopf": hopf.map_or(serde_json::Value::Null, |h| h.kind.name().into()),
@@ -132,6 +133,35 @@ fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Va
     })
 }
 
+/// What the wheel–rail geometry is: `kind` and, from a profile pair, the pair and its table.
+fn geometry_json(g: &WheelRailGeometry) -> serde_json::Value {
+    match g {
+        WheelRailGeometry::Linear => serde_json::json!({ "kind": g.name() }),
+        WheelRailGeometry::Profiles(p) => serde_json::json!({
+            "kind": g.name(),
+            "pair": p.pair,
+            "contact_mode": p.contact_mode,
+            "range_mm": number(p.range_mm),
+            "step_mm": number(p.step_mm),
+        }),
+    }
+}
+
+/// The wheel–rail geometry in words, for the report and the terminal.
+fn geometry_words(g: &WheelRailGeometry) -> String {
+    match g {
+        WheelRailGeometry::Linear => "linear (constant conicity and gravitational stiffness, as in analyze)".to_owned(),
+        WheelRailGeometry::Profiles(p) => format!(
+            "from the profile pair {} ({}), tabulated over ±{} mm every {} mm; beyond the table its end values \
+             hold and only the flange acts",
+            p.pair,
+            p.contact_mode,
+            sig(p.range_mm, 4),
+            sig(p.step_mm, 4)
+        ),
+    }
+}
+
 fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> String {
     let mut r = String::new();
     let nl = s.vehicle.nonlinearity();
@@ -152,6 +182,7 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
             sig(f.stiffness, 4)
         ))
     );
+    let _ = writeln!(r, "Wheel–rail geometry: {}.\n", geometry_words(s.vehicle.geometry()));
     r.push_str("## Results\n\n| quantity | value |\n|---|---|\n");
     let _ = writeln!(r, "| linear critical speed V_c | {} {speed} |", sig(s.linear_critical_speed, 6));
     let _ = writeln!(r, "| frequency at V_c | {} Hz |", sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 5));
@@ -308,6 +339,7 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
     }
     let (_, speed) = units;
     println!("{} ({}, creep law {})", file.display(), vehicle.vehicle.kind(), s.vehicle.nonlinearity().creep_law);
+    println!("  wheel–rail geometry       {}", geometry_words(s.vehicle.geometry()));
     println!(
         "  linear critical speed     {} {speed} ({} Hz)",
         sig(s.linear_critical_speed, 6),
@@ -371,4 +403,26 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
             s.nonlinear_critical.as_ref().map_or("—".into(), |n| sig(n.speed, 5))
         )
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_profile_geometry_is_stated_with_its_pair_and_table() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let file = HuntingVehicle::from_file(root.join("vehicles/hunting-s1002-wheelset.toml")).expect("example");
+        let g = &file.nonlinear.geometry;
+        let WheelRailGeometry::Profiles(p) = g else { panic!("the example uses its profile pair") };
+        let j = geometry_json(g);
+        assert_eq!(j["kind"], "profiles");
+        assert_eq!(j["pair"], p.pair.as_str());
+        assert!(p.pair.contains("s1002") && p.pair.contains("60e1"), "{}", p.pair);
+        assert_eq!(j["range_mm"].as_f64(), Some(p.range_mm));
+        assert_eq!(j["step_mm"].as_f64(), Some(p.step_mm));
+        let words = geometry_words(g);
+        assert!(words.contains(&p.pair) && words.contains("only the flange acts"), "{words}");
+        assert_eq!(geometry_json(&WheelRailGeometry::Linear)["kind"], "linear");
+    }
 }

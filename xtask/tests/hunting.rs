@@ -54,6 +54,8 @@ fn example_wheelset_gives_json_report_and_figures() {
     assert!(j["energy_balance"]["relative_imbalance"].as_f64().unwrap() < 1e-6);
     let report = std::fs::read_to_string(out.join("report.md")).expect("report");
     assert!(report.contains("| Hopf bifurcation | supercritical |"), "{report}");
+    assert_eq!(j["wheel_rail_geometry"]["kind"], "linear");
+    assert!(report.contains("Wheel–rail geometry: linear"), "{report}");
     for svg in ["bifurcation.svg", "ramp-down.svg", "phase-portrait.svg"] {
         assert!(std::fs::read_to_string(out.join(svg)).expect(svg).starts_with("<svg"));
     }
