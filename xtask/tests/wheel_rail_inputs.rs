@@ -16,6 +16,17 @@ fn json(dir: &Path, name: &str, args: &[&str]) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(&out).expect("json written")).expect("valid JSON")
 }
 
+/// The (value, critical speed) rows of a sweep table.
+fn sweep_rows(table: &str) -> Vec<(f64, f64)> {
+    table
+        .lines()
+        .filter_map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            Some((cells.get(1)?.parse().ok()?, cells.get(2)?.parse().ok()?))
+        })
+        .collect()
+}
+
 fn number(j: &serde_json::Value, pointer: &str) -> f64 {
     j.pointer(pointer).and_then(serde_json::Value::as_f64).unwrap_or_else(|| panic!("{pointer} missing in {j}"))
 }
@@ -257,13 +268,7 @@ fn the_sensitivity_to_youngs_modulus_is_in_the_json_and_matches_a_finite_differe
     ]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let table = std::fs::read_to_string(out.join("sweep-youngs_modulus.md")).expect("sweep table");
-    let rows: Vec<(f64, f64)> = table
-        .lines()
-        .filter_map(|l| {
-            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-            Some((cells.get(1)?.parse().ok()?, cells.get(2)?.parse().ok()?))
-        })
-        .collect();
+    let rows = sweep_rows(&table);
     assert_eq!(rows.iter().map(|r| r.0).collect::<Vec<_>>(), vec![4.0e9, 4.3e9, 4.6e9], "{table}");
     // The sweep's own slope agrees with the derived sensitivity (to its 7-digit speeds and the
     // curvature over ±7 %).
@@ -358,13 +363,7 @@ fn a_nested_kalker_vehicle_reports_its_sensitivity_to_youngs_modulus_as_a_finite
     ]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let table = std::fs::read_to_string(out.join("sweep-wheel_rail.youngs_modulus.md")).expect("sweep table");
-    let rows: Vec<(f64, f64)> = table
-        .lines()
-        .filter_map(|l| {
-            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-            Some((cells.get(1)?.parse().ok()?, cells.get(2)?.parse().ok()?))
-        })
-        .collect();
+    let rows = sweep_rows(&table);
     assert_eq!(rows.iter().map(|r| r.0).collect::<Vec<_>>(), vec![1.9e11, 2.1e11, 2.3e11], "{table}");
     assert!((rows[1].1 / number(&base, "/critical_speed") - 1.0).abs() < 1e-6, "{table}");
     let slope = (rows[2].1 / rows[0].1).ln() / (rows[2].0 / rows[0].0).ln();

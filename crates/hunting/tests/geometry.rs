@@ -225,9 +225,9 @@ fn bad_geometry_input_is_named_by_key() {
             "nonlinear.geometry_range_mm: the profile table of ±6 mm (±0.006000 m) is too short for flange_clearance = 0.0075 m",
         ),
         (
-            with(&format!("{table}wheel_rail_geometry = \"profiles\"\ngeometry_range_mm = 41\n")),
+            with(&format!("{table}wheel_rail_geometry = \"profiles\"\ngeometry_range_mm = 45\n")),
             &s1002_path,
-            "nonlinear.geometry_range_mm: 41.0 mm is outside 0.5 to 40 mm",
+            "nonlinear.geometry_range_mm: 45.0 mm is outside 0.5 to 40 mm",
         ),
         (
             with(&format!("{table}wheel_rail_geometry = \"profile\"\n")),

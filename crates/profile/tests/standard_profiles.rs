@@ -81,7 +81,7 @@ fn circular_arcs_that_are_no_tread_on_a_rail_head_are_refused() {
         (300.0, -1.0, 0.05, 14.0, 0.5, "must exceed"),
         (300.0, 150.0, 2.0, 14.0, 0.5, "contact angle"),
         (300.0, 150.0, f64::NAN, 14.0, 0.5, "contact angle"),
-        (300.0, 150.0, 0.05, 160.0, 0.5, "no track"),
+        (300.0, 150.0, 0.05, 175.0, 0.5, "no track"),
         (300.0, 150.0, 0.05, 14.0, 0.0, "spacing"),
     ] {
         let e = standard::circular_arcs(r, rr, delta, 1435.0, 1360.0, depth, spacing).expect_err("refused");
