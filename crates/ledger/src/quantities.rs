@@ -102,6 +102,20 @@ pub fn agreeing(a: f64, b: f64, tolerance: f64, what_a: &str, what_b: &str) -> R
     }
 }
 
+/// The difference `a − b` of two phase angles in degrees, taken on the circle into (−180°, 180°], or an
+/// error naming both when it exceeds [`PHASE_AGREEMENT_DEG`] or is not a number.
+pub fn phase_agreeing(eigen_theta: f64, theta: f64) -> Result<f64, String> {
+    let difference = (eigen_theta - theta + 540.0).rem_euclid(360.0) - 180.0;
+    // Written so that a NaN angle fails: `NaN > tolerance` is false.
+    if difference.abs() <= PHASE_AGREEMENT_DEG {
+        Ok(difference)
+    } else {
+        Err(format!(
+            "the eigenvector's phase {eigen_theta}° differs from the derived {theta}° by {difference}° (at most {PHASE_AGREEMENT_DEG}°)"
+        ))
+    }
+}
+
 /// A computed quantity with its eigenvalue cross-check where there is one; a cross-check that
 /// fails its tolerance makes the quantity fail.
 #[derive(Clone, Debug)]
@@ -158,13 +172,7 @@ pub fn compute(symbolic: &Symbolic, model: &str, quantity: &str, b: &Bindings) -
             // State vector (φ₁, φ₂, φ₁′, φ₂′): phase of φ₁ relative to φ₂.
             let ratio = c.eigenvector[0] / c.eigenvector[1];
             let eigen_theta = ratio.arg().to_degrees();
-            // Angles compared on the circle: the difference taken into (−180°, 180°].
-            let difference = (eigen_theta - theta + 540.0).rem_euclid(360.0) - 180.0;
-            if difference.abs() > PHASE_AGREEMENT_DEG {
-                return Err(format!(
-                    "the eigenvector's phase {eigen_theta}° differs from the derived {theta}° by {difference}° (at most {PHASE_AGREEMENT_DEG}°)"
-                ));
-            }
+            phase_agreeing(eigen_theta, theta)?;
             checks.push(format!(
                 "eigenvector at the eigenvalue crossing: arg(φ₁/φ₂) = {}° (agrees to {PHASE_AGREEMENT_DEG}°)",
                 crate::verdict::sig(eigen_theta, 8)
@@ -276,7 +284,7 @@ pub fn round_sig(x: f64, n: i32) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::agreeing;
+    use super::{agreeing, phase_agreeing};
 
     #[test]
     fn a_cross_check_fails_beyond_its_tolerance() {
@@ -284,5 +292,17 @@ mod tests {
         let e = agreeing(1.0 + 1e-8, 1.0, 1e-9, "the crossing", "the root").unwrap_err();
         assert!(e.contains("the crossing") && e.contains("the root") && e.contains("more than 1e-9"), "{e}");
         assert!(agreeing(f64::NAN, 1.0, 1e-9, "a", "b").is_err(), "NaN never agrees");
+    }
+
+    #[test]
+    fn a_phase_cross_check_fails_beyond_its_tolerance_and_on_nan() {
+        assert!(phase_agreeing(-30.0 + 5e-7, -30.0).is_ok());
+        let e = phase_agreeing(-30.0 + 3e-6, -30.0).unwrap_err();
+        assert!(e.contains("differs from the derived -30°") && e.contains("at most 0.000001°"), "{e}");
+        // The same direction written on either side of ±180° agrees; opposite directions do not.
+        let across = phase_agreeing(179.9999999, -179.9999999).expect("2e-7° apart on the circle");
+        assert!((across + 2e-7).abs() < 1e-9, "{across}");
+        assert!(phase_agreeing(150.0, -30.0).is_err(), "a sign-flipped eigenvector is 180° off");
+        assert!(phase_agreeing(f64::NAN, -30.0).is_err() && phase_agreeing(-30.0, f64::NAN).is_err());
     }
 }
