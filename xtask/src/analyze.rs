@@ -7,16 +7,14 @@
 //! which value is trusted and why).
 
 use crate::output;
+use crate::progress::Progress;
 use analysis::{Analysis, Analyzer, AssemblyAnalyzer, Options};
 use raildyn::nested::{AssemblySpec, Vehicle};
 use raildyn::vehicle::VehicleSpec;
 use rayon::prelude::*;
 use sigfig::sig;
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
 
 /// Exit status when the two critical-speed methods disagree.
 pub const EXIT_DISAGREEMENT: u8 = 3;
@@ -452,12 +450,8 @@ fn run_sweep(
     speed_unit: &str,
     point: impl Fn(f64, &str) -> Result<Analysis, String> + Sync,
 ) -> Result<Vec<(PathBuf, String)>, String> {
-    let bar = indicatif::ProgressBar::hidden();
-    bar.set_length(sw.values.len() as u64);
-    let shown = AtomicBool::new(false);
-    let started = Instant::now();
-    let on_terminal = std::io::stderr().is_terminal();
     let n = sw.values.len();
+    let progress = Progress::on_stderr(n, &format!("sweep {}", sw.key));
     let results: Vec<Result<Analysis, String>> = sw
         .values
         .par_iter()
@@ -465,14 +459,11 @@ fn run_sweep(
         .map(|(i, x)| {
             let r = point(*x, &format!("{}={}", sw.key, short(*x)))
                 .map_err(|e| format!("sweep point {} of {n}: {e}", i + 1));
-            if on_terminal && started.elapsed() > Duration::from_secs(1) && !shown.swap(true, Ordering::Relaxed) {
-                bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
-            }
-            bar.inc(1);
+            progress.step();
             r
         })
         .collect();
-    bar.finish_and_clear();
+    progress.finish();
     let results: Vec<Analysis> = results.into_iter().collect::<Result<_, _>>()?;
     let closed_form = results.iter().any(|r| r.closed_form.is_none());
     let show = |x: Option<f64>, d: usize| x.map_or("none".to_owned(), |v| sig(v, d));

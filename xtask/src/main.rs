@@ -22,6 +22,7 @@ mod contact;
 mod contact_geometry;
 mod hunting;
 mod output;
+mod progress;
 
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};

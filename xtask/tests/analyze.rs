@@ -98,6 +98,56 @@ fn sweep_messages_name_the_point_and_never_say_nan() {
 }
 
 #[test]
+fn every_sweep_row_is_the_analysis_of_its_own_value() {
+    // The points run in parallel; each row must still hold its own point's result. Seven distinct
+    // speeds, each compared with a separate `analyze` of the file edited to that value, catch any
+    // permutation of the rows (a reversal keeps the middle row, so one row alone would not).
+    let dir = scratch("sweep-order");
+    let out = dir.join("sweep");
+    let (code, _, stderr) = xtask(&[
+        "analyze",
+        "vehicles/wickens-wheelset.toml",
+        "--sweep",
+        "k_lateral=1e5:1e6:7",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let table = std::fs::read_to_string(out.join("sweep-k_lateral.md")).expect("sweep table");
+    let rows: Vec<(f64, f64)> = table
+        .lines()
+        .skip(2)
+        .map(|r| {
+            let cells: Vec<&str> = r.split('|').map(str::trim).collect();
+            (cells[1].parse().expect("value"), cells[2].parse().expect("critical speed"))
+        })
+        .collect();
+    assert_eq!(rows.len(), 7, "{table}");
+    for (i, (value, speed)) in rows.iter().enumerate() {
+        assert_eq!(*value, 1e5 + 1.5e5 * i as f64, "row {i} is in sweep order: {table}");
+        let point = dir.join(format!("point-{i}"));
+        std::fs::create_dir_all(&point).expect("point folder");
+        let file = wheelset_with(&point, "k_lateral", &format!("{value}"));
+        let json = point.join("a.json");
+        let (code, _, stderr) = xtask(&[
+            "analyze",
+            &file,
+            "--json",
+            &json.display().to_string(),
+            "--out",
+            &point.join("r").display().to_string(),
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("json");
+        let alone = j["critical_speed"].as_f64().expect("critical speed");
+        // The table prints 7 significant digits: half a unit in the 7th digit.
+        assert!(((speed - alone) / alone).abs() <= 5e-7, "row {i}: {speed} in the sweep, {alone} alone");
+    }
+    let speeds: Vec<f64> = rows.iter().map(|r| r.1).collect();
+    assert!(speeds.windows(2).all(|w| (w[1] - w[0]).abs() > 1e-3 * w[0]), "distinct speeds: {speeds:?}");
+}
+
+#[test]
 fn out_naming_an_existing_file_says_so_in_a_sentence() {
     let dir = scratch("out-file");
     let file = dir.join("taken");
