@@ -70,7 +70,7 @@ fn bad_input_is_refused_with_the_problem_named() {
     let (code, stdout, stderr) = xtask(&["hunting", &bad.display().to_string()]);
     assert_eq!(code, 1, "{stdout}");
     assert!(
-        stderr.contains("nonlinear.friction_coefficient: the friction coefficient μ must be positive, found -0.3"),
+        stderr.contains("nonlinear.friction_coefficient: value must be positive, found -0.3"),
         "{stderr}"
     );
     // A file without the table.

@@ -1,6 +1,8 @@
-//! The `[nonlinear]` table of a vehicle file, read with the same rules as raildyn's vehicle
-//! files: every problem reported at once, each naming the key, the value and what is wrong,
-//! misspelt keys with a suggestion.
+//! The `[nonlinear]` table of a vehicle file, read with raildyn's vehicle-file machinery
+//! (`raildyn::vehicle`: the same size limit, syntax and unreadable-file messages, the same
+//! [`Problem`]s and [`VehicleFileError`]), so that it reads and reports like the rest of the file:
+//! every problem at once, each naming the key, the value and what is wrong, misspelt keys with a
+//! suggestion.
 //!
 //! ```toml
 //! [nonlinear]
@@ -26,12 +28,12 @@
 //! Values are in the file's units. The rest of the file is read by [`raildyn::Vehicle`], which
 //! leaves this table alone.
 
-use std::fmt;
 use std::path::Path;
 
 use raildyn::Vehicle;
+use raildyn::nested::unknown_keys_capped;
 use raildyn::units::{Dimension, UnitSystem};
-use raildyn::vehicle::{MAX_FILE_BYTES, edit_distance};
+use raildyn::vehicle::{Problem, ProblemKind, VehicleFileError, describe_value, edit_distance};
 
 use crate::creep::CreepLaw;
 use crate::geometry::{self, ProfileGeometry, WheelRailGeometry};
@@ -87,52 +89,46 @@ pub struct HuntingVehicle {
     pub nonlinear: NonlinearSpec,
 }
 
-/// Every problem found in one file: `key: message` each (the key empty for the whole file).
-#[derive(Clone, Debug, PartialEq)]
-pub struct HuntingFileError {
-    /// The file name, labelling every line.
-    pub file: String,
-    /// `(key, message)`, never empty.
-    pub problems: Vec<(String, String)>,
+/// Every problem found in one file, the vehicle's and the table's together: raildyn's error, one
+/// line per problem, `file: key: message`.
+pub type HuntingFileError = VehicleFileError;
+
+/// A problem with `key` whose message is a sentence of this reader (no raildyn kind says it).
+fn sentence(key: &str, message: impl Into<String>) -> Problem {
+    Problem::new(key, ProblemKind::Resolution { message: message.into() })
 }
 
-impl fmt::Display for HuntingFileError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, (key, message)) in self.problems.iter().enumerate() {
-            if i > 0 {
-                writeln!(f)?;
-            }
-            if key.is_empty() {
-                write!(f, "{}: {message}", self.file)?
-            } else {
-                write!(f, "{}: {key}: {message}", self.file)?
-            }
+/// raildyn's wrong-type kind, naming a scalar's value too (`found an integer (2)`): a key of this
+/// table holds a name or a few numbers, so the value says what was meant.
+fn wrong_type(expected: &str, found: &toml::Value) -> ProblemKind {
+    let described = describe_value(found);
+    let found = match found {
+        toml::Value::Integer(_) | toml::Value::Float(_) | toml::Value::Boolean(_) | toml::Value::Datetime(_) => {
+            format!("{described} ({found})")
         }
-        Ok(())
-    }
+        _ => described,
+    };
+    ProblemKind::WrongType { expected: expected.into(), found }
 }
-
-impl std::error::Error for HuntingFileError {}
 
 impl HuntingVehicle {
     /// Reads a vehicle file with a `[nonlinear]` table; `file_name` labels the messages.
     pub fn from_toml_str(text: &str, file_name: &str) -> Result<HuntingVehicle, HuntingFileError> {
-        let error = |problems| HuntingFileError { file: file_name.to_owned(), problems };
+        // The vehicle's unknown keys and the table's named together up to raildyn's limit, the rest
+        // counted once.
+        let error = |problems| HuntingFileError { file: file_name.to_owned(), problems: unknown_keys_capped(problems) };
+        // An oversized file or a syntax error is refused whole, as raildyn refuses it.
+        let table = raildyn::vehicle::parse_table(text, file_name)?;
         let vehicle = Vehicle::from_toml_str(text, file_name);
-        let mut problems: Vec<(String, String)> = match &vehicle {
+        let mut problems: Vec<Problem> = match &vehicle {
             Ok(_) => Vec::new(),
-            Err(e) => e.problems.iter().map(|p| (p.key.clone(), p.kind.to_string())).collect(),
+            Err(e) => e.problems.clone(),
         };
-        // A syntax error or an oversized file has been reported; there is no table to read.
-        let Ok(table) = text.parse::<toml::Table>() else { return Err(error(problems)) };
-        if text.len() > MAX_FILE_BYTES {
-            return Err(error(problems));
-        }
         let units = table.get("units").and_then(toml::Value::as_str).and_then(UnitSystem::from_name);
         let nonlinear = match table.get(TABLE) {
             None => {
-                problems.push((
-                    TABLE.to_owned(),
+                problems.push(sentence(
+                    TABLE,
                     format!(
                         "missing table [{TABLE}]: hunting needs at least creep_law and, for a saturating law, \
                          friction_coefficient (see README, \"Nonlinear hunting\")"
@@ -142,7 +138,7 @@ impl HuntingVehicle {
             }
             Some(toml::Value::Table(entries)) => read_table(entries, units, vehicle.as_ref().ok(), &mut problems),
             Some(other) => {
-                problems.push((TABLE.to_owned(), format!("wrong type: expected a table, found {}", describe(other))));
+                problems.push(Problem::new(TABLE, wrong_type("a table", other)));
                 None
             }
         };
@@ -152,42 +148,11 @@ impl HuntingVehicle {
         }
     }
 
-    /// Reads a vehicle file with a `[nonlinear]` table.
+    /// Reads a vehicle file with a `[nonlinear]` table (an oversized or unreadable file refused as
+    /// raildyn refuses it).
     pub fn from_file(path: impl AsRef<Path>) -> Result<HuntingVehicle, HuntingFileError> {
-        let path = path.as_ref();
-        let file = path.display().to_string();
-        if let Ok(meta) = std::fs::metadata(path)
-            && meta.is_file()
-            && meta.len() > MAX_FILE_BYTES as u64
-        {
-            // raildyn's message for an oversized file.
-            return Vehicle::from_file(path)
-                .map_err(|e| HuntingFileError {
-                    file: e.file.clone(),
-                    problems: e.problems.iter().map(|p| (p.key.clone(), p.kind.to_string())).collect(),
-                })
-                .and_then(|_| {
-                    Err(HuntingFileError { file, problems: vec![(String::new(), "file too large".into())] })
-                });
-        }
-        match std::fs::read_to_string(path) {
-            Ok(text) => HuntingVehicle::from_toml_str(&text, &file),
-            Err(e) => {
-                Err(HuntingFileError { file, problems: vec![(String::new(), format!("cannot read the file: {e}"))] })
-            }
-        }
-    }
-}
-
-fn describe(value: &toml::Value) -> String {
-    match value {
-        toml::Value::String(s) => format!("the string {s:?}"),
-        toml::Value::Integer(i) => format!("the integer {i}"),
-        toml::Value::Float(x) => format!("the number {x:?}"),
-        toml::Value::Boolean(b) => format!("the boolean {b}"),
-        toml::Value::Datetime(d) => format!("the date {d}"),
-        toml::Value::Array(_) => "an array".into(),
-        toml::Value::Table(_) => "a table".into(),
+        let (text, file) = raildyn::vehicle::read_vehicle_file(path.as_ref())?;
+        HuntingVehicle::from_toml_str(&text, &file)
     }
 }
 
@@ -199,28 +164,28 @@ fn unit(units: Option<UnitSystem>, dimension: Option<Dimension>) -> String {
 }
 
 /// A finite number (integer or float), or the problem.
-fn number(value: &toml::Value) -> Result<f64, String> {
+fn number(value: &toml::Value) -> Result<f64, ProblemKind> {
     let x = match value {
         toml::Value::Float(x) => *x,
         toml::Value::Integer(i) => *i as f64,
-        other => return Err(format!("wrong type: expected a number, found {}", describe(other))),
+        other => return Err(wrong_type("a number", other)),
     };
-    if x.is_finite() { Ok(x) } else { Err(format!("value must be a finite number, found {x:?}")) }
+    if x.is_finite() { Ok(x) } else { Err(ProblemKind::NonFinite { value: x }) }
 }
 
-fn positive(value: &toml::Value, what: &str) -> Result<f64, String> {
+fn positive(value: &toml::Value) -> Result<f64, ProblemKind> {
     let x = number(value)?;
-    if x > 0.0 { Ok(x) } else { Err(format!("{what} must be positive, found {x:?}")) }
+    if x > 0.0 { Ok(x) } else { Err(ProblemKind::NotPositive { value: x }) }
 }
 
-fn speeds(value: &toml::Value) -> Result<Vec<f64>, String> {
+fn speeds(value: &toml::Value) -> Result<Vec<f64>, ProblemKind> {
     let toml::Value::Array(items) = value else {
-        return Err(format!("wrong type: expected an array of speeds, found {}", describe(value)));
+        return Err(wrong_type("an array of speeds", value));
     };
     items
         .iter()
         .enumerate()
-        .map(|(i, v)| positive(v, "a speed").map_err(|e| format!("element {}: {e}", i + 1)))
+        .map(|(i, v)| positive(v).map_err(|e| ProblemKind::Resolution { message: format!("element {}: {e}", i + 1) }))
         .collect()
 }
 
@@ -228,7 +193,7 @@ fn read_table(
     entries: &toml::Table,
     units: Option<UnitSystem>,
     vehicle: Option<&Vehicle>,
-    problems: &mut Vec<(String, String)>,
+    problems: &mut Vec<Problem>,
 ) -> Option<NonlinearSpec> {
     let start = problems.len();
     let key = |k: &str| format!("{TABLE}.{k}");
@@ -242,18 +207,17 @@ fn read_table(
             .map(|(k, _, _)| (edit_distance(&lower, k), *k))
             .filter(|(d, k)| *d <= (k.len() / 3).max(2))
             .min_by_key(|(d, _)| *d);
-        let message = match suggestion {
-            Some((_, k)) => format!("unknown key; did you mean `{k}`?"),
-            None => format!(
-                "unknown key; the accepted keys are {} in [{TABLE}]",
-                KEYS.iter().map(|(k, _, _)| *k).collect::<Vec<_>>().join(", ")
-            ),
+        let kind = match suggestion {
+            Some((_, k)) => ProblemKind::UnknownKey { suggestion: Some(k.to_owned()) },
+            None => ProblemKind::UnknownNestedKey {
+                accepted: format!("{} in [{TABLE}]", KEYS.iter().map(|(k, _, _)| *k).collect::<Vec<_>>().join(", ")),
+            },
         };
-        problems.push((key(name), message));
+        problems.push(Problem::new(&key(name), kind));
     }
     let law = match entries.get("creep_law") {
         None => {
-            problems.push((key("creep_law"), format!("missing required key ({})", KEYS[0].1)));
+            problems.push(Problem::new(&key("creep_law"), ProblemKind::MissingKey { expected: KEYS[0].1.into() }));
             None
         }
         Some(toml::Value::String(s)) => match CreepLaw::from_name(s) {
@@ -262,37 +226,38 @@ fn read_table(
                 let names: Vec<String> = CreepLaw::ALL.iter().map(|l| format!("\"{l}\"")).collect();
                 let close = CreepLaw::ALL.iter().find(|l| edit_distance(&s.to_lowercase(), l.name()) <= 3);
                 let hint = close.map_or(String::new(), |l| format!(" (did you mean \"{l}\"?)"));
-                problems
-                    .push((key("creep_law"), format!("unknown creep law {s:?}{hint}; accepted: {}", names.join(", "))));
+                problems.push(sentence(
+                    &key("creep_law"),
+                    format!("unknown creep law {s:?}{hint}; accepted: {}", names.join(", ")),
+                ));
                 None
             }
         },
         Some(other) => {
-            problems.push((key("creep_law"), format!("wrong type: expected a string, found {}", describe(other))));
+            problems.push(Problem::new(&key("creep_law"), wrong_type("a string", other)));
             None
         }
     };
-    let friction = entries.get("friction_coefficient").map(|v| positive(v, "the friction coefficient μ"));
+    let friction = entries.get("friction_coefficient").map(positive);
     let friction = match (law, friction) {
         (Some(CreepLaw::Linear), Some(_)) => {
-            problems.push((
-                key("friction_coefficient"),
+            problems.push(sentence(
+                &key("friction_coefficient"),
                 "the linear creep law does not saturate, so a friction coefficient would have no effect; remove it \
-                 or choose creep_law = \"shen_hedrick_elkins\" or \"cubic\""
-                    .into(),
+                 or choose creep_law = \"shen_hedrick_elkins\" or \"cubic\"",
             ));
             None
         }
         (Some(CreepLaw::Linear), None) => Some(f64::INFINITY),
         (Some(law), None) => {
-            problems.push((
-                key("friction_coefficient"),
-                format!("missing required key (μ, required by creep_law = \"{law}\")"),
+            problems.push(Problem::new(
+                &key("friction_coefficient"),
+                ProblemKind::MissingKey { expected: format!("μ, required by creep_law = \"{law}\"") },
             ));
             None
         }
         (_, Some(Err(e))) => {
-            problems.push((key("friction_coefficient"), e));
+            problems.push(Problem::new(&key("friction_coefficient"), e));
             None
         }
         (_, Some(Ok(mu))) => Some(mu),
@@ -304,26 +269,28 @@ fn read_table(
             if x > 0.0 {
                 Ok(x)
             } else if x == 0.0 {
-                Err(format!(
+                Err(ProblemKind::Resolution { message: format!(
                     "a flange clearance of 0{length} keeps the flange always in contact, a linear spring the linear \
                      analysis does not include; it must be positive"
-                ))
+                ) })
             } else {
-                Err(format!("a negative flange clearance ({x:?}{length}) is an overlap; it must be positive"))
+                Err(ProblemKind::Resolution { message: format!("a negative flange clearance ({x:?}{length}) is an overlap; it must be positive") })
             }
         })
     });
-    let stiffness = entries.get("flange_stiffness").map(|v| positive(v, "the flange stiffness"));
+    let stiffness = entries.get("flange_stiffness").map(positive);
     let flange = match (clearance, stiffness) {
         (None, None) => Some(None),
         (Some(Ok(clearance)), Some(Ok(stiffness))) => Some(Some(Flange { clearance, stiffness })),
         (c, s) => {
             for (name, given, other) in [("flange_clearance", &c, &s), ("flange_stiffness", &s, &c)] {
                 match (given, other) {
-                    (Some(Err(e)), _) => problems.push((key(name), e.clone())),
-                    (None, Some(_)) => problems.push((
-                        key(name),
-                        "missing: flange_clearance and flange_stiffness go together (both or neither)".into(),
+                    (Some(Err(e)), _) => problems.push(Problem::new(&key(name), e.clone())),
+                    (None, Some(_)) => problems.push(Problem::new(
+                        &key(name),
+                        ProblemKind::MissingKey {
+                            expected: "flange_clearance and flange_stiffness go together, both or neither".into(),
+                        },
                     )),
                     _ => {}
                 }
@@ -335,8 +302,8 @@ fn read_table(
         None => Some(None),
         Some(Ok(v)) if v.len() == 2 && v[0] < v[1] => Some(Some((v[0], v[1]))),
         Some(Ok(v)) => {
-            problems.push((
-                key("speed_range"),
+            problems.push(sentence(
+                &key("speed_range"),
                 format!(
                     "expected two increasing speeds [lowest, highest]{}, found {v:?}",
                     unit(units, Some(Dimension::Speed))
@@ -345,15 +312,15 @@ fn read_table(
             None
         }
         Some(Err(e)) => {
-            problems.push((key("speed_range"), e));
+            problems.push(Problem::new(&key("speed_range"), e));
             None
         }
     };
-    let ramp_rate = match entries.get("ramp_rate").map(|v| positive(v, "the ramp rate (a deceleration)")) {
+    let ramp_rate = match entries.get("ramp_rate").map(positive) {
         None => Some(None),
         Some(Ok(r)) => Some(Some(r)),
         Some(Err(e)) => {
-            problems.push((key("ramp_rate"), e));
+            problems.push(Problem::new(&key("ramp_rate"), e));
             None
         }
     };
@@ -361,11 +328,11 @@ fn read_table(
         None => Some(Vec::new()),
         Some(Ok(v)) if v.len() <= MAX_REPORT_SPEEDS => Some(v),
         Some(Ok(v)) => {
-            problems.push((key("report_speeds"), format!("{} speeds; at most {MAX_REPORT_SPEEDS}", v.len())));
+            problems.push(sentence(&key("report_speeds"), format!("{} speeds; at most {MAX_REPORT_SPEEDS}", v.len())));
             None
         }
         Some(Err(e)) => {
-            problems.push((key("report_speeds"), e));
+            problems.push(Problem::new(&key("report_speeds"), e));
             None
         }
     };
@@ -374,10 +341,15 @@ fn read_table(
         None => Some(None),
         Some(toml::Value::Integer(k)) if (fewest as i64..=most as i64).contains(k) => Some(Some(*k as usize)),
         Some(other) => {
-            problems.push((
-                key("branch_steps"),
-                format!("expected a whole number from {fewest} to {most}, found {}", describe(other)),
-            ));
+            let whole = format!("a whole number from {fewest} to {most}");
+            // Inadmissible's layout, with the number as written (`found 500`, not `500.0`).
+            let kind = match other {
+                toml::Value::Integer(_) | toml::Value::Float(_) => {
+                    ProblemKind::Resolution { message: format!("found {other}: must be {whole}") }
+                }
+                _ => wrong_type(&whole, other),
+            };
+            problems.push(Problem::new(&key("branch_steps"), kind));
             None
         }
     };
@@ -402,7 +374,7 @@ fn read_geometry(
     law: Option<CreepLaw>,
     flange: Option<Flange>,
     vehicle: Option<&Vehicle>,
-    problems: &mut Vec<(String, String)>,
+    problems: &mut Vec<Problem>,
 ) -> Option<WheelRailGeometry> {
     let key = |k: &str| format!("{TABLE}.{k}");
     let start = problems.len();
@@ -413,17 +385,14 @@ fn read_geometry(
         Some(toml::Value::String(s)) => {
             let close = WheelRailGeometry::NAMES.iter().find(|n| edit_distance(&s.to_lowercase(), n) <= 3);
             let hint = close.map_or(String::new(), |n| format!(" (did you mean \"{n}\"?)"));
-            problems.push((
-                key("wheel_rail_geometry"),
+            problems.push(sentence(
+                &key("wheel_rail_geometry"),
                 format!("unknown wheel–rail geometry {s:?}{hint}; accepted: \"linear\", \"profiles\""),
             ));
             false
         }
         Some(other) => {
-            problems.push((
-                key("wheel_rail_geometry"),
-                format!("wrong type: expected a string, found {}", describe(other)),
-            ));
+            problems.push(Problem::new(&key("wheel_rail_geometry"), wrong_type("a string", other)));
             false
         }
     };
@@ -431,17 +400,26 @@ fn read_geometry(
         match entries.get(name) {
             None => default,
             Some(_) if !profiles => {
-                problems.push((key(name), "used only with wheel_rail_geometry = \"profiles\"".into()));
+                problems.push(Problem::new(
+                    &key(name),
+                    ProblemKind::OnlyWith { needs: "wheel_rail_geometry = \"profiles\"".into() },
+                ));
                 default
             }
             Some(v) => match number(v) {
                 Ok(x) if (bounds.0..=bounds.1).contains(&x) => x,
                 Ok(x) => {
-                    problems.push((key(name), format!("{x:?} mm is outside {} to {} mm", bounds.0, bounds.1)));
+                    problems.push(Problem::new(
+                        &key(name),
+                        ProblemKind::Inadmissible {
+                            value: x,
+                            why: format!("must lie from {} to {} mm", bounds.0, bounds.1),
+                        },
+                    ));
                     default
                 }
                 Err(e) => {
-                    problems.push((key(name), e));
+                    problems.push(Problem::new(&key(name), e));
                     default
                 }
             },
@@ -456,8 +434,8 @@ fn read_geometry(
     if let Some(law) = law
         && law != CreepLaw::ShenHedrickElkins
     {
-        problems.push((
-            key("wheel_rail_geometry"),
+        problems.push(sentence(
+            &key("wheel_rail_geometry"),
             format!(
                 "\"profiles\" is taken with creep_law = \"shen_hedrick_elkins\" only, not \"{law}\": the Hopf analysis \
                  adds the interpolated geometry's second-order terms (degree 2) to that law's leading term, also of \
@@ -466,8 +444,7 @@ fn read_geometry(
         ));
     }
     let Some(flange) = flange else {
-        problems.push((
-            key("wheel_rail_geometry"),
+        problems.push(sentence(&key("wheel_rail_geometry"),
             format!(
                 "\"profiles\" needs the flange model (flange_clearance and flange_stiffness): the profile table ends at \
                  ±{range} mm, the geometry is not extrapolated beyond it, and the flange must take over before"
@@ -479,7 +456,7 @@ fn read_geometry(
     let tables = match ProfileGeometry::from_vehicle(vehicle, range, step) {
         Ok(t) => t,
         Err(e) => {
-            problems.push((key("wheel_rail_geometry"), format!("\"profiles\": {e}")));
+            problems.push(sentence(&key("wheel_rail_geometry"), format!("\"profiles\": {e}")));
             return None;
         }
     };
@@ -487,8 +464,8 @@ fn read_geometry(
     // the flange by the remainder.
     if flange.clearance >= 0.9 * tables.range {
         let unit = unit(Some(vehicle.units()), Some(Dimension::Length));
-        problems.push((
-            key("geometry_range_mm"),
+        problems.push(sentence(
+            &key("geometry_range_mm"),
             format!(
                 "the profile table of ±{range} mm (±{}{unit}) is too short for flange_clearance = {}{unit}: the \
                  flange must touch within 90 % of the table, so that it takes over before the table ends; give a \

@@ -42,7 +42,7 @@ fn example_files_read_and_raildyn_leaves_the_table_alone() {
     assert!(raildyn::Vehicle::from_toml_str(&wrong, "x.toml").is_err());
     let messages = problems(&wrong);
     assert!(
-        messages.iter().any(|m| m.contains("nonlinear: wrong type: expected a table, found the integer 3")),
+        messages.iter().any(|m| m.contains("nonlinear: wrong type: expected a table, found an integer (3)")),
         "{messages:?}"
     );
 }
@@ -52,7 +52,7 @@ fn every_problem_is_named_with_key_value_and_reason() {
     let cases: &[(&str, &str)] = &[
         (
             "[nonlinear]\ncreep_law = \"shen_hedrick_elkins\"\nfriction_coefficient = 0.0\n",
-            "nonlinear.friction_coefficient: the friction coefficient μ must be positive, found 0.0",
+            "nonlinear.friction_coefficient: value must be positive, found 0.0",
         ),
         (
             "[nonlinear]\ncreep_law = \"shen_hedrick_elkins\"\nfriction_coefficient = -0.3\n",
@@ -67,7 +67,7 @@ fn every_problem_is_named_with_key_value_and_reason() {
             "[nonlinear]\ncreep_law = \"shen-hedrick-elkins\"\nfriction_coefficient = 0.3\n",
             "unknown creep law \"shen-hedrick-elkins\" (did you mean \"shen_hedrick_elkins\"?)",
         ),
-        ("[nonlinear]\ncreep_law = 2\n", "nonlinear.creep_law: wrong type: expected a string, found the integer 2"),
+        ("[nonlinear]\ncreep_law = 2\n", "nonlinear.creep_law: wrong type: expected a string, found an integer (2)"),
         ("[nonlinear]\nfriction_coefficient = 0.3\n", "nonlinear.creep_law: missing required key"),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nflange_clearance = -0.001\nflange_stiffness = 1e7\n",
@@ -79,7 +79,7 @@ fn every_problem_is_named_with_key_value_and_reason() {
         ),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nflange_clearance = 0.01\n",
-            "nonlinear.flange_stiffness: missing: flange_clearance and flange_stiffness go together",
+            "nonlinear.flange_stiffness: missing required key (flange_clearance and flange_stiffness go together",
         ),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nflange_clearance = 0.01\nflange_stiffness = \"stiff\"\n",
@@ -95,7 +95,7 @@ fn every_problem_is_named_with_key_value_and_reason() {
         ),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nramp_rate = 0\n",
-            "nonlinear.ramp_rate: the ramp rate (a deceleration) must be positive, found 0.0",
+            "nonlinear.ramp_rate: value must be positive, found 0.0",
         ),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = nan\n",
@@ -103,11 +103,11 @@ fn every_problem_is_named_with_key_value_and_reason() {
         ),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nreport_speeds = [40.0, -1.0]\n",
-            "nonlinear.report_speeds: element 2: a speed must be positive, found -1.0",
+            "nonlinear.report_speeds: element 2: value must be positive, found -1.0",
         ),
         (
             "[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nbranch_steps = 2.5\n",
-            "nonlinear.branch_steps: expected a whole number from 4 to 400, found the number 2.5",
+            "nonlinear.branch_steps: found 2.5: must be a whole number from 4 to 400",
         ),
         ("", "nonlinear: missing table [nonlinear]"),
     ];
@@ -122,4 +122,73 @@ fn every_problem_is_named_with_key_value_and_reason() {
     let messages = problems(&text);
     assert!(messages.len() >= 3, "{messages:?}");
     assert!(messages.iter().any(|m| m.contains("wheelset.mass")), "{messages:?}");
+}
+
+/// The port onto raildyn's reader: unknown keys of the vehicle and of the table are named together
+/// up to raildyn's limit and the rest counted once, each table's accepted keys listed once.
+#[test]
+fn unknown_keys_are_named_once_and_counted_with_the_vehicles() {
+    let limit = raildyn::vehicle::MAX_UNKNOWN_KEYS_NAMED;
+    let vehicle_unknown = 5;
+    let table_unknown = 30;
+    let mut text = with_table("[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\n");
+    for i in 0..table_unknown {
+        text.push_str(&format!("zz_nonsense_{i} = 1\n"));
+    }
+    let top: String = (0..vehicle_unknown).map(|i| format!("qq_nonsense_{i} = 1\n")).collect();
+    let text = format!("{top}{text}");
+    let messages = problems(&text);
+    let named = messages.iter().filter(|m| m.contains("nonsense_") && m.contains("unknown key")).count();
+    assert_eq!(named, limit, "{messages:?}");
+    let more = format!("and {} more unknown keys", vehicle_unknown + table_unknown - limit);
+    assert_eq!(messages.iter().filter(|m| m.contains("more unknown key")).count(), 1, "{messages:?}");
+    assert!(messages.iter().any(|m| m.ends_with(&more)), "expected {more:?} in {messages:?}");
+    let listed = messages.iter().filter(|m| m.contains("in [nonlinear]")).count();
+    assert!(listed <= 1, "the table's accepted keys listed {listed} times: {messages:?}");
+    // The vehicle's unknown keys come first, as raildyn orders them.
+    let first = messages.iter().position(|m| m.contains("qq_nonsense_")).unwrap();
+    let table = messages.iter().position(|m| m.contains("zz_nonsense_")).unwrap();
+    assert!(first < table, "{messages:?}");
+    // Below the limit, each is named, none counted.
+    let few = with_table("[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nzz_a = 1\nzz_b = 2\n");
+    let messages = problems(&few);
+    assert!(messages.iter().any(|m| m.starts_with("test.toml: nonlinear.zz_a: unknown key")), "{messages:?}");
+    assert!(messages.iter().any(|m| m.starts_with("test.toml: nonlinear.zz_b: unknown key")), "{messages:?}");
+    assert!(!messages.iter().any(|m| m.contains("more unknown key")), "{messages:?}");
+}
+
+/// The port: a whole-file problem (syntax, size, an unreadable path) is raildyn's, said once.
+#[test]
+fn whole_file_problems_are_raildyns() {
+    let broken = with_table("[nonlinear]\ncreep_law = \"cubic\n");
+    let ours = problems(&broken);
+    let theirs: Vec<String> = raildyn::Vehicle::from_toml_str(&broken, "test.toml")
+        .unwrap_err()
+        .to_string()
+        .lines()
+        .map(str::to_owned)
+        .collect();
+    assert_eq!(ours, theirs);
+    assert!(ours.len() == 1 && ours[0].contains("TOML syntax error at line"), "{ours:?}");
+    let huge = format!("{}\n# {}\n", with_table(""), "x".repeat(raildyn::vehicle::MAX_FILE_BYTES));
+    let ours = problems(&huge);
+    assert!(ours.len() == 1 && ours[0].contains("a vehicle file is at most"), "{ours:?}");
+    let missing = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/no-such-vehicle.toml");
+    let error = HuntingVehicle::from_file(&missing).unwrap_err().to_string();
+    assert!(error.contains("no-such-vehicle.toml: cannot read the file"), "{error}");
+    // A whole number out of range is named with the number as written.
+    let messages =
+        problems(&with_table("[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nbranch_steps = 500\n"));
+    assert!(
+        messages.iter().any(|m| m.contains("nonlinear.branch_steps: found 500: must be a whole number from 4 to 400")),
+        "{messages:?}"
+    );
+    let messages =
+        problems(&with_table("[nonlinear]\ncreep_law = \"cubic\"\nfriction_coefficient = 0.3\nbranch_steps = \"9\"\n"));
+    assert!(
+        messages.iter().any(|m| m.contains(
+            "nonlinear.branch_steps: wrong type: expected a whole number from 4 to 400, found the string \"9\""
+        )),
+        "{messages:?}"
+    );
 }

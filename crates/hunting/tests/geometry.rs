@@ -227,7 +227,7 @@ fn bad_geometry_input_is_named_by_key() {
         (
             with(&format!("{table}wheel_rail_geometry = \"profiles\"\ngeometry_range_mm = 45\n")),
             &s1002_path,
-            "nonlinear.geometry_range_mm: 45.0 mm is outside 0.5 to 40 mm",
+            "nonlinear.geometry_range_mm: found 45.0: must lie from 0.5 to 40 mm",
         ),
         (
             with(&format!("{table}wheel_rail_geometry = \"profile\"\n")),
@@ -237,17 +237,17 @@ fn bad_geometry_input_is_named_by_key() {
         (
             with(&format!("{table}wheel_rail_geometry = true\n")),
             &s1002_path,
-            "nonlinear.wheel_rail_geometry: wrong type: expected a string, found the boolean true",
+            "nonlinear.wheel_rail_geometry: wrong type: expected a string, found a boolean (true)",
         ),
         (
             with(&format!("{table}geometry_step_mm = 0.1\n")),
             &s1002_path,
-            "nonlinear.geometry_step_mm: used only with wheel_rail_geometry = \"profiles\"",
+            "nonlinear.geometry_step_mm: is used only with wheel_rail_geometry = \"profiles\"",
         ),
         (
             with(&format!("{table}wheel_rail_geometry = \"profiles\"\ngeometry_step_mm = 0.0001\n")),
             &s1002_path,
-            "nonlinear.geometry_step_mm: 0.0001 mm is outside",
+            "nonlinear.geometry_step_mm: found 0.0001: must lie from 0.005 to 0.5 mm",
         ),
         (
             with(

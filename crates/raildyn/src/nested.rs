@@ -466,12 +466,18 @@ impl Vehicle {
 /// Unknown keys reported as the flat format reports them (issue #12: 40,000 unknown keys gave
 /// 40,000 copies of a table's accepted keys): the first [`MAX_UNKNOWN_KEYS_NAMED`] named, the
 /// rest counted, and each table's accepted keys listed once, so that the message stays short
-/// whatever the file holds. Every other problem is kept, in order.
-fn unknown_keys_capped(problems: Vec<Problem>) -> Vec<Problem> {
+/// whatever the file holds. Every other problem is kept, in order. Problems already capped (an
+/// extension table's reader adding its unknown keys to the vehicle's) are capped again as a whole:
+/// an earlier "and N more" is folded into the one count at the end.
+pub fn unknown_keys_capped(problems: Vec<Problem>) -> Vec<Problem> {
     let mut named = 0;
     let mut listed: Vec<String> = Vec::new();
     let mut kept = Vec::with_capacity(problems.len().min(4 * MAX_UNKNOWN_KEYS_NAMED));
     for mut problem in problems {
+        if let ProblemKind::MoreUnknownKeys { count } = problem.kind {
+            named += count;
+            continue;
+        }
         if matches!(problem.kind, ProblemKind::UnknownKey { .. } | ProblemKind::UnknownNestedKey { .. }) {
             named += 1;
             if named > MAX_UNKNOWN_KEYS_NAMED {

@@ -365,7 +365,8 @@ fn accepted_key_names() -> impl Iterator<Item = &'static str> {
 
 /// The text of a vehicle file and its name for messages; an oversized file is refused before it is
 /// read (it may be a device or a huge log).
-pub(crate) fn read_vehicle_file(path: &Path) -> Result<(String, String), VehicleFileError> {
+/// (Public so that readers of the extension tables, e.g. hunting's `[nonlinear]`, read alike.)
+pub fn read_vehicle_file(path: &Path) -> Result<(String, String), VehicleFileError> {
     let file_name = path.display().to_string();
     let refuse = |kind| Err(VehicleFileError { file: file_name.clone(), problems: vec![Problem::new("", kind)] });
     if let Ok(meta) = std::fs::metadata(path)
@@ -878,7 +879,7 @@ fn representability_problems(values: &KeyValues, units: UnitSystem, other: UnitS
 
 /// The TOML table of a vehicle file of either format, refused whole when the text exceeds
 /// [`MAX_FILE_BYTES`] or is not TOML (the syntax error located by line and column).
-pub(crate) fn parse_table(text: &str, file_name: &str) -> Result<toml::Table, VehicleFileError> {
+pub fn parse_table(text: &str, file_name: &str) -> Result<toml::Table, VehicleFileError> {
     let error = |problem| VehicleFileError { file: file_name.to_string(), problems: vec![problem] };
     if text.len() > MAX_FILE_BYTES {
         return Err(error(Problem::new("", ProblemKind::TooLarge { bytes: text.len() as u64 })));
@@ -977,7 +978,7 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// A TOML value's type, quoting (a prefix of) strings, for wrong-type messages.
-pub(crate) fn describe_value(value: &toml::Value) -> String {
+pub fn describe_value(value: &toml::Value) -> String {
     match value {
         toml::Value::String(text) => format!("the string {}", quote(text)),
         toml::Value::Integer(_) => "an integer".to_string(),
@@ -1051,7 +1052,8 @@ pub struct Problem {
 }
 
 impl Problem {
-    pub(crate) fn new(key: &str, kind: ProblemKind) -> Problem {
+    /// The problem `kind` with `key` (empty for the whole file).
+    pub fn new(key: &str, kind: ProblemKind) -> Problem {
         Problem { key: key.to_string(), kind }
     }
 }
