@@ -12,6 +12,9 @@
 //!   flange contact;
 //! * bad input named by key.
 
+mod common;
+
+use common::{finite_difference_check, max_abs};
 use hunting::{HuntingVehicle, NonlinearVehicle, WheelRailGeometry};
 use numeric::{DMatrix, DVector, SpeedDependentSystem, VectorField};
 use profile::standard::{circular_arcs, to_csv};
@@ -19,10 +22,6 @@ use std::path::{Path, PathBuf};
 
 fn vehicles() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles")
-}
-
-fn max_abs(m: &DMatrix<f64>) -> f64 {
-    m.iter().fold(0.0f64, |a, x| a.max(x.abs()))
 }
 
 /// The shipped S1002/60E1 hunting wheelset, read whole.
@@ -137,26 +136,6 @@ fn two_circular_arcs_give_the_linear_critical_speed_at_the_hopf_point() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-fn finite_difference_check(model: &NonlinearVehicle, x: &[f64], speed: f64, label: &str) {
-    let dim = model.dimension();
-    let mut jacobian = DMatrix::zeros(dim, dim);
-    model.jacobian(x, speed, &mut jacobian);
-    let scale = max_abs(&jacobian);
-    let (mut plus, mut minus) = (vec![0.0; dim], vec![0.0; dim]);
-    for j in 0..dim {
-        let h = 1e-8 * x[j].abs().max(1e-6);
-        let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
-        xp[j] += h;
-        xm[j] -= h;
-        model.evaluate(&xp, speed, &mut plus);
-        model.evaluate(&xm, speed, &mut minus);
-        for i in 0..dim {
-            let fd = (plus[i] - minus[i]) / (2.0 * h);
-            assert!((fd - jacobian[(i, j)]).abs() <= 1e-6 * scale, "{label}: ∂f{i}/∂x{j} {fd} vs {}", jacobian[(i, j)]);
-        }
-    }
-}
-
 #[test]
 fn jacobian_matches_central_differences_on_the_tread_across_a_jump_and_at_the_flange() {
     let file = s1002();
@@ -166,7 +145,7 @@ fn jacobian_matches_central_differences_on_the_tread_across_a_jump_and_at_the_fl
     // y from the centre to the flange contact and beyond the table's end (held values).
     for y_mm in [0.013, 0.231, 0.37, 1.1, 2.6, -3.3, 4.77, 6.33, 6.41, -7.42, 7.93, 8.5] {
         let x = [y_mm * mm, 2e-4 * y_mm.signum(), 0.03, -0.002];
-        finite_difference_check(&vehicle, &x, 70.0, &format!("y = {y_mm} mm"));
+        finite_difference_check(&vehicle, &x, 70.0, 1e-8, &format!("y = {y_mm} mm"));
     }
 }
 

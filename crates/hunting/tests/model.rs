@@ -8,6 +8,9 @@
 //! * As `μ → ∞` the saturating laws tend to the linear one, at the rate `1/μ` (SHE) and `1/μ²`
 //!   (cubic).
 
+mod common;
+
+use common::{finite_difference_check, max_abs};
 use hunting::{CreepLaw, Flange, NonlinearVehicle, Nonlinearity};
 use numeric::{DMatrix, SpeedDependentSystem, VectorField};
 use raildyn::Vehicle;
@@ -44,10 +47,6 @@ fn state(n: usize, scale: f64, seed: u64) -> Vec<f64> {
         .collect()
 }
 
-fn max_abs(m: &DMatrix<f64>) -> f64 {
-    m.iter().fold(0.0f64, |a, x| a.max(x.abs()))
-}
-
 #[test]
 fn linear_law_without_flange_reproduces_the_derived_state_matrix() {
     for file in FILES {
@@ -74,38 +73,6 @@ fn linear_law_without_flange_reproduces_the_derived_state_matrix() {
     }
 }
 
-fn finite_difference_check(model: &NonlinearVehicle, x: &[f64], speed: f64, label: &str) {
-    let dim = model.dimension();
-    let mut jacobian = DMatrix::zeros(dim, dim);
-    model.jacobian(x, speed, &mut jacobian);
-    let scale = max_abs(&jacobian);
-    let mut plus = vec![0.0; dim];
-    let mut minus = vec![0.0; dim];
-    for j in 0..dim {
-        let h = 1e-7 * x[j].abs().max(1e-6);
-        let mut xp = x.to_vec();
-        let mut xm = x.to_vec();
-        xp[j] += h;
-        xm[j] -= h;
-        model.evaluate(&xp, speed, &mut plus);
-        model.evaluate(&xm, speed, &mut minus);
-        for i in 0..dim {
-            let fd = (plus[i] - minus[i]) / (2.0 * h);
-            assert!((fd - jacobian[(i, j)]).abs() <= 1e-6 * scale, "{label}: ∂f{i}/∂x{j} {fd} vs {}", jacobian[(i, j)]);
-        }
-    }
-    let mut by_speed = vec![0.0; dim];
-    model.parameter_derivative(x, speed, &mut by_speed);
-    let h = 1e-6 * speed;
-    model.evaluate(x, speed + h, &mut plus);
-    model.evaluate(x, speed - h, &mut minus);
-    let scale = by_speed.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-300);
-    for i in 0..dim {
-        let fd = (plus[i] - minus[i]) / (2.0 * h);
-        assert!((fd - by_speed[i]).abs() <= 1e-6 * scale, "{label}: ∂f{i}/∂V {fd} vs {}", by_speed[i]);
-    }
-}
-
 #[test]
 fn jacobian_and_speed_derivative_match_finite_differences() {
     for file in FILES {
@@ -123,7 +90,7 @@ fn jacobian_and_speed_derivative_match_finite_differences() {
             // Small states (unsaturated), large ones (saturated wheels, flanges in contact).
             for (scale, seed) in [(1e-4, 1), (3e-3, 2), (2e-2, 3)] {
                 let x = state(n, scale, seed);
-                finite_difference_check(&model, &x, 1.3 * v.reference_speed(), &format!("{file} {law} {scale}"));
+                finite_difference_check(&model, &x, 1.3 * v.reference_speed(), 1e-7, &format!("{file} {law} {scale}"));
             }
         }
     }
