@@ -91,6 +91,7 @@ fn ramp_json(r: &RampComparison) -> serde_json::Value {
         "threshold": number(r.ramp.threshold),
         "decay_speed": r.ramp.decay_speed.map_or(serde_json::Value::Null, number),
         "expected_decay_speed": r.expected_decay_speed.map_or(serde_json::Value::Null, number),
+        "fold_passage_lag": r.fold_passage_lag.map_or(serde_json::Value::Null, number),
         "agrees": r.agrees,
     })
 }
@@ -124,6 +125,7 @@ fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Va
             Ok(p) => point_json(p),
             Err(e) => serde_json::json!({ "speed": number(*v), "error": e }),
         }).collect::<Vec<_>>(),
+        "warnings": s.warnings,
         "energy_balance": {
             "speed": number(s.top_cycle.speed),
             "creep_work_per_cycle": number(s.energy.creep_work),
@@ -183,6 +185,9 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
         ))
     );
     let _ = writeln!(r, "Wheel–rail geometry: {}.\n", geometry_words(s.vehicle.geometry()));
+    for w in &s.warnings {
+        let _ = writeln!(r, "**Warning:** {w}.\n");
+    }
     r.push_str("## Results\n\n| quantity | value |\n|---|---|\n");
     let _ = writeln!(r, "| linear critical speed V_c | {} {speed} |", sig(s.linear_critical_speed, 6));
     let _ = writeln!(r, "| frequency at V_c | {} Hz |", sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 5));
@@ -233,7 +238,10 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
          the linear rate σ(V_c − V), so from amplitude A at V_nl it falls below the threshold θ at V_d with \
          (V_c − V_d)² = (V_c − V_nl)² + 2 ln(A/θ)·rate/σ (\"expected\"; A is the fold's \
          amplitude, or at a supercritical Hopf point the cycle's at V_c + √(rate/σ), where the motion stops \
-         following the shrinking cycle). A ramp agrees when its decay speed lies \
+         following the shrinking cycle). At a fold the motion first passes the fold's bottleneck, which costs \
+         ΔV_f = 2.3381·rate^(2/3)/|ac|^(1/3) (the saddle-node normal form u' = a(V − V_nl) + cu², its a and c \
+         read off the branch's cycles and multipliers next to the fold), and V_nl − ΔV_f takes V_nl's place. \
+         A ramp agrees when its decay speed lies \
          within 1.5 times the lag of the expected one and below the nonlinear critical speed. Halving the rate shrinks \
          the lag.\n",
     );
@@ -383,6 +391,9 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
         println!("  json: {}", path.display());
     }
     println!("  report: {}", dir.join("report.md").display());
+    for w in &s.warnings {
+        eprintln!("warning: {w}");
+    }
     let disagreeing: Vec<String> = s
         .ramps
         .iter()

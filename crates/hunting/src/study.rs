@@ -19,8 +19,15 @@
 //!    decay speed*). `A` is the fold's amplitude; at a supercritical Hopf point, where the cycle
 //!    shrinks to nothing, the motion lags it and follows it only while its relaxation rate
 //!    `σ(V − V_c)` exceeds the relative rate of change, so `A` is the cycle's amplitude at
-//!    `V_c + √(rate/σ)`. Agreement: `V_d` lies within 1.5 times the lag `V_nl − V_d,expected` of
-//!    its expected value, and below `V_nl`.
+//!    `V_c + √(rate/σ)`. At a fold the cycle does not vanish at `V_nl`: the motion first passes
+//!    the fold's bottleneck, and `V_nl` in the formula is replaced by `V_nl − ΔV_f` with the
+//!    passage lag of the saddle-node normal form `u̇ = a(V − V_nl) + c u²` (`u` the amplitude less
+//!    the fold's, `V = V_nl − rate·t`): `u = (a·rate)^{1/3} c^{−2/3} φ′/φ` with `φ` Airy's function
+//!    of the scaled time, which diverges at its first zero, so `ΔV_f = 2.3381·rate^{2/3}/|ac|^{1/3}`.
+//!    `c` and `a` come from the branch on both sides of the fold ([`fold_passage_lag`]): a cycle at
+//!    `u` has the critical multiplier `μ = exp(2cuT)` and lies at `V − V_nl = −c u²/a`. Agreement:
+//!    `V_d` lies within 1.5 times the lag `V_nl − V_d,expected` of its expected value, and below
+//!    `V_nl`.
 
 use crate::branch::{Branch, BranchEnd, BranchPoint, BranchSettings, Fold, continue_branch, lowest_stable_speed};
 use crate::creep::CreepLaw;
@@ -57,6 +64,9 @@ pub struct RampComparison {
     pub expected_decay_speed: Option<f64>,
     /// Whether the ramp agrees with the continuation by the criterion above.
     pub agrees: Option<bool>,
+    /// The speed lost passing the fold's bottleneck, `ΔV_f` ([`fold_passage_lag`]), when the
+    /// nonlinear critical speed is a fold whose normal form the branch gives.
+    pub fold_passage_lag: Option<f64>,
 }
 
 /// The study.
@@ -86,6 +96,9 @@ pub struct HuntingStudy {
     pub phase_portrait: Vec<(f64, f64)>,
     /// The top cycle.
     pub top_cycle: BranchPoint,
+    /// What the reader of the results must know, in words: cycles whose amplitude leaves the
+    /// profile pair's geometry table ([`table_warnings`]).
+    pub warnings: Vec<String>,
 }
 
 fn integrator() -> Dopri5Options {
@@ -227,9 +240,16 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
             Some(f) => Some(f.point.amplitude),
             None => amplitude_at(&branches[0], vc + (rate / sigma).sqrt()),
         };
+        // The fold's bottleneck first (none at a Hopf point, or where the normal form cannot be
+        // read off the branch).
+        let passage = nonlinear_critical
+            .as_ref()
+            .ok()
+            .and_then(|nc| nc.fold.as_ref())
+            .and_then(|f| fold_passage_lag(&branches[0], f, rate));
         let expected = match (&nonlinear_critical, sigma) {
             (Ok(nc), Some(sigma)) => amplitude(nc, sigma).filter(|&a| a > ramp.threshold).map(|a| {
-                let below = vc - nc.speed;
+                let below = vc - (nc.speed - passage.unwrap_or(0.0));
                 vc - (below * below + 2.0 * (a / ramp.threshold).ln() * rate / sigma).sqrt()
             }),
             _ => None,
@@ -241,12 +261,12 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
             }
             _ => None,
         };
-        RampComparison { ramp, expected_decay_speed: expected, agrees }
+        RampComparison { ramp, expected_decay_speed: expected, agrees, fold_passage_lag: passage }
     };
     let second = ramp_down(&vehicle, &ramp_settings(rate / 2.0))?;
     let ramps = vec![compare(first), compare(second)];
     // Cycles at the report speeds, shot from the nearest point of any branch.
-    let report_cycles =
+    let report_cycles: Vec<(f64, Result<BranchPoint, String>)> =
         spec.report_speeds
             .iter()
             .map(|&speed| {
@@ -265,7 +285,9 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
                 (speed, result)
             })
             .collect();
+    let warnings = table_warnings(&vehicle, &branches, &top_cycle, &report_cycles);
     Ok(HuntingStudy {
+        warnings,
         vehicle,
         linear_critical_speed: vc,
         linear_frequency: omega,
@@ -279,6 +301,64 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
         phase_portrait,
         top_cycle,
     })
+}
+
+/// One warning per set of cycles (the top cycle, each branch, the report cycles) whose amplitude
+/// (the leading wheelset's largest `|y + aψ|`) goes beyond the profile pair's table, where the
+/// geometry is held at its end values and only the flange spring acts; none for the linear
+/// geometry.
+pub fn table_warnings(
+    vehicle: &NonlinearVehicle,
+    branches: &[Branch],
+    top: &BranchPoint,
+    report: &[(f64, Result<BranchPoint, String>)],
+) -> Vec<String> {
+    let crate::geometry::WheelRailGeometry::Profiles(table) = vehicle.geometry() else { return Vec::new() };
+    let mm = |x: f64| sigfig::sig(x * table.mm_per_unit, 4);
+    let beyond = |what: String, points: Vec<&BranchPoint>| {
+        let outside: Vec<&&BranchPoint> = points.iter().filter(|p| p.amplitude > table.range).collect();
+        let largest = outside.iter().max_by(|a, b| a.amplitude.total_cmp(&b.amplitude))?;
+        Some(format!(
+            "{what}: {} of {} cycles leave the ±{} mm geometry table (up to {} mm, at V = {}), where the wheel–rail \
+             geometry is held at its end values and only the flange spring acts; a larger geometry_range_mm \
+             tabulates more of the profiles",
+            outside.len(),
+            points.len(),
+            sigfig::sig(table.range_mm, 4),
+            mm(largest.amplitude),
+            sigfig::sig(largest.speed, 5)
+        ))
+    };
+    let reported: Vec<&BranchPoint> = report.iter().filter_map(|(_, c)| c.as_ref().ok()).collect();
+    std::iter::once(beyond("the cycle at the top speed".into(), vec![top]))
+        .chain(branches.iter().map(|b| beyond(format!("the branch from {}", b.origin), b.points.iter().collect())))
+        .chain(std::iter::once(beyond("the cycles at report_speeds".into(), reported)))
+        .flatten()
+        .collect()
+}
+
+/// The first zero of Airy's function Ai(−τ), τ = 2.338107410459767: the scaled time at which the
+/// saddle-node normal form's passage diverges (Abramowitz & Stegun, table 10.13).
+const AIRY_FIRST_ZERO: f64 = 2.338107410459767;
+
+/// The speed the motion loses passing the fold `fold` of `branch` at the ramp `rate`:
+/// `2.3381·rate^{2/3}/|ac|^{1/3}` (module documentation), with `|ac| = c²/κ` read off the branch
+/// points next to the fold on either side, each giving `c = ln μ/(2uT)` from its critical
+/// multiplier `μ` and `κ = (V − V_fold)/u²` from its place (`u` its amplitude less the fold's); the
+/// two sides' values combined geometrically. `None` unless both neighbours give a consistent
+/// normal form (cycles above the fold, `c` of one sign, the multipliers on either side of 1).
+pub fn fold_passage_lag(branch: &Branch, fold: &Fold, rate: f64) -> Option<f64> {
+    let f = &fold.point;
+    let side = |p: &BranchPoint| {
+        let u = p.amplitude - f.amplitude;
+        let dv = p.speed - f.speed;
+        let c = p.max_multiplier.ln() / (2.0 * u * p.period);
+        (u != 0.0 && dv > 0.0 && c.is_finite()).then(|| (c, c * c * u * u / dv))
+    };
+    let (c1, ac1) = side(branch.points.get(fold.after)?)?;
+    let (c2, ac2) = side(branch.points.get(fold.after + 1)?)?;
+    let ac = (ac1 * ac2).sqrt();
+    (c1 * c2 > 0.0 && ac.is_finite() && ac > 0.0).then(|| AIRY_FIRST_ZERO * rate.powf(2.0 / 3.0) / ac.cbrt())
 }
 
 /// The amplitude of `branch`'s stable cycles at `speed`, linearly interpolated between its
