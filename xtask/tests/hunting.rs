@@ -55,6 +55,9 @@ fn example_wheelset_gives_json_report_and_figures() {
     let report = std::fs::read_to_string(out.join("report.md")).expect("report");
     assert!(report.contains("| Hopf bifurcation | supercritical |"), "{report}");
     assert_eq!(j["wheel_rail_geometry"]["kind"], "linear");
+    // The linear geometry has no table to leave: the list is there, and empty.
+    assert_eq!(j["warnings"], serde_json::json!([]));
+    assert!(!report.contains("**Warning:**"), "{report}");
     assert!(report.contains("Wheel–rail geometry: linear"), "{report}");
     for svg in ["bifurcation.svg", "ramp-down.svg", "phase-portrait.svg"] {
         assert!(std::fs::read_to_string(out.join(svg)).expect(svg).starts_with("<svg"));
@@ -69,10 +72,7 @@ fn bad_input_is_refused_with_the_problem_named() {
     std::fs::write(&bad, text.replace("friction_coefficient = 0.3", "friction_coefficient = -0.3")).unwrap();
     let (code, stdout, stderr) = xtask(&["hunting", &bad.display().to_string()]);
     assert_eq!(code, 1, "{stdout}");
-    assert!(
-        stderr.contains("nonlinear.friction_coefficient: value must be positive, found -0.3"),
-        "{stderr}"
-    );
+    assert!(stderr.contains("nonlinear.friction_coefficient: value must be positive, found -0.3"), "{stderr}");
     // A file without the table.
     let (code, _, stderr) = xtask(&["hunting", "vehicles/passenger-coach.toml"]);
     assert_eq!(code, 1);
