@@ -4,6 +4,10 @@
 //! the decay speed predicted from the continued branch (the fold's saddle-node normal form, read
 //! off the cycles and their Floquet multipliers, passed at the ramp's rate: Airy's law).
 //!
+//! Also against the profile crate's equivalent conicity (EN 15302), which the model never uses: the
+//! cycle at the fold hunts at Klingel's frequency with λ_e at its amplitude (0.70, against the
+//! centre's 0.11: the contact jump at 0.25 mm), and the fold lies where λ_e peaks.
+//!
 //! What the test found (15 Dec 2026): the motion does not die out at the linear rate σ(V_c − V)
 //! from the fold on, as the study's expected decay speed assumed; it first passes the fold's
 //! bottleneck, `ΔV_f = 2.3381·rate^{2/3}/|ac|^{1/3}` (1.36 m/s at 1 % of V_c per second, against the
@@ -111,6 +115,43 @@ fn ramp_down_decays_where_the_folds_normal_form_says() {
         // The linear decay alone (the study's criterion before) does not account for the lag.
         assert!((decay - without_passage).abs() > 2.0 * tolerance, "{decay} vs {without_passage}");
     }
+    // The cycle's frequency at the fold against Klingel's kinematic frequency V/(2π)·√(λ_e/(r₀l))
+    // with the profile crate's equivalent conicity (EN 15302, Method 1) at the cycle's amplitude.
+    let symbol = |name: &str| file.vehicle.symbols().into_iter().find(|(s, _)| s == name).unwrap().1;
+    let (r0, l) = (symbol("r0"), symbol("l"));
+    let WheelRailGeometry::Profiles(table) = vehicle.geometry() else { panic!("profiles expected") };
+    let mm = table.mm_per_unit;
+    let points: Vec<(f64, f64)> = table.delta_r_table().map(|(y, d)| (y * mm, d * mm)).collect();
+    let delta_r = profile::DeltaR::from_points(&points).unwrap();
+    let conicity = profile::EquivalentConicity::new(&delta_r).unwrap();
+    let klingel = |v: f64, lambda: f64| v / (2.0 * std::f64::consts::PI) * (lambda / (r0 * l)).sqrt();
+    let at_fold = conicity.at(fold.point.amplitude * mm);
+    let (lambda, regression) = (at_fold.klingel.unwrap(), at_fold.regression.unwrap());
+    let frequency = 1.0 / fold.point.period;
+    let predicted = klingel(fold.point.speed, lambda);
+    // Klingel's frequency neglects inertia and suspension: at V_c the linear model's own frequency
+    // departs from it (with λ = ½Δr′(0), the centre's conicity) by `dynamic`; the tolerance adds the
+    // two methods' spread of λ_e at this amplitude (f ∝ √λ).
+    let centre = conicity.at(0.02).klingel.unwrap();
+    let dynamic = ((omega / (2.0 * std::f64::consts::PI)) / klingel(vc, centre) - 1.0).abs();
+    let tolerance = dynamic + 0.5 * (regression / lambda - 1.0).abs();
+    eprintln!(
+        "fold at {} m/s, {} mm: {frequency} Hz; Klingel with λ_e = {lambda} (regression {regression}): {predicted} Hz, \
+         with the centre's {centre}: {} Hz; tolerance {tolerance} (dynamic {dynamic})",
+        fold.point.speed,
+        fold.point.amplitude * mm,
+        klingel(fold.point.speed, centre)
+    );
+    assert!((frequency / predicted - 1.0).abs() <= tolerance, "{frequency} Hz vs Klingel's {predicted} ± {tolerance}");
+    assert!((frequency / klingel(fold.point.speed, centre) - 1.0).abs() > 10.0 * tolerance);
+    // The fold lies where the equivalent conicity peaks (the describing-function picture: the
+    // quasi-linear critical speed is lowest where λ_e is largest).
+    let peak = (0..=200)
+        .map(|k| 0.2 + 0.002 * k as f64)
+        .max_by(|a, b| conicity.at(*a).klingel.unwrap_or(0.0).total_cmp(&conicity.at(*b).klingel.unwrap_or(0.0)))
+        .unwrap();
+    let apart = (fold.point.amplitude * mm / peak - 1.0).abs();
+    assert!(apart <= tolerance, "the fold at {} mm, λ_e's peak at {peak} mm", fold.point.amplitude * mm);
     // Halving the rate shrinks the lag behind the fold, by about 2^{2/3} (the passage's law).
     let lags: Vec<f64> = ramps.iter().map(|r| fold.point.speed - r.decay_speed.unwrap()).collect();
     let ratio = lags[0] / lags[1];
