@@ -197,6 +197,8 @@ fn read_table(
 ) -> Option<NonlinearSpec> {
     let start = problems.len();
     let key = |k: &str| format!("{TABLE}.{k}");
+    // Listed once per file by raildyn's cap, so made once here.
+    let accepted = format!("{} in [{TABLE}]", KEYS.iter().map(|(k, _, _)| *k).collect::<Vec<_>>().join(", "));
     for name in entries.keys() {
         if KEYS.iter().any(|(k, _, _)| k == name) {
             continue;
@@ -209,9 +211,7 @@ fn read_table(
             .min_by_key(|(d, _)| *d);
         let kind = match suggestion {
             Some((_, k)) => ProblemKind::UnknownKey { suggestion: Some(k.to_owned()) },
-            None => ProblemKind::UnknownNestedKey {
-                accepted: format!("{} in [{TABLE}]", KEYS.iter().map(|(k, _, _)| *k).collect::<Vec<_>>().join(", ")),
-            },
+            None => ProblemKind::UnknownNestedKey { accepted: accepted.clone() },
         };
         problems.push(Problem::new(&key(name), kind));
     }
