@@ -154,6 +154,9 @@ impl ModalSweep {
     /// golden section with parabolic steps, on `ζ_min(V)` in the bracket around the least sampled
     /// value, to 1e-9 in speed), with the branch holding it.
     ///
+    /// A least sample at an end of the range that is a local minimum there (see
+    /// `minimum_is_at_the_end`) is returned as it is, after one evaluation.
+    ///
     /// `None` when no eigenvalue has a damping ratio (all zero).
     pub fn minimum_damping<S: SpeedDependentSystem + ?Sized>(&self, system: &S) -> Result<Option<MinimumDamping>> {
         let mut best: Option<(usize, usize, f64)> = None;
@@ -174,8 +177,11 @@ impl ModalSweep {
             branch,
             eigenvalue: self.branches[branch][k].eigenvalue,
         };
+        let f = |v: f64| -> Result<Option<(f64, Complex64)>> { least_damped(&checked_matrix(system, v)?) };
+        if hi > lo && self.minimum_is_at_the_end(k, sampled, &f)? {
+            return Ok(Some(found));
+        }
         if hi > lo {
-            let f = |v: f64| -> Result<Option<(f64, Complex64)>> { least_damped(&checked_matrix(system, v)?) };
             // The minimum's speed is fixed only to about √ε of it (ζ is flat there), its value to rounding.
             let v = minimise(|v| Ok(f(v)?.map_or(f64::INFINITY, |x| x.0)), lo, hi, 1e-9, 100)?;
             if let Some((d, z)) = f(v)?
@@ -196,9 +202,7 @@ impl ModalSweep {
         system: &S,
         threshold: f64,
     ) -> Result<Option<ThresholdCrossing>> {
-        let zmin =
-            |k: usize| -> f64 { self.branches.iter().filter_map(|b| b[k].damping_ratio).fold(f64::INFINITY, f64::min) };
-        let Some(k) = (0..self.speeds.len()).find(|&k| zmin(k) < threshold) else { return Ok(None) };
+        let Some(k) = (0..self.speeds.len()).find(|&k| self.least_sampled(k) < threshold) else { return Ok(None) };
         if k == 0 {
             return Ok(Some(ThresholdCrossing {
                 speed: self.speeds[0],
@@ -213,6 +217,50 @@ impl ModalSweep {
         let (fa, fb) = (f(a)?, f(b)?);
         let (b, _) = crate::critical::brent(f, (a, fa), (b, fb), None, |v| 1e-12 * v.abs(), 200)?;
         Ok(Some(ThresholdCrossing { speed: b, below_from_start: false, branch: self.least_branch(k) }))
+    }
+
+    /// The least damping ratio at swept speed `k`, over every branch (∞ when none is resolved).
+    fn least_sampled(&self, k: usize) -> f64 {
+        self.branches.iter().filter_map(|b| b[k].damping_ratio).fold(f64::INFINITY, f64::min)
+    }
+
+    /// Whether the least sample `sampled`, at swept speed `k`, is a local minimum at an end of the
+    /// swept range, so that there is nothing to refine: `k` is the first or the last speed, `ζ_min`
+    /// at a point `10⁻⁶` of the end interval inside is not below it (`ζ_min` falls towards the end;
+    /// it costs that one evaluation), and the parabola through the three end samples has no minimum
+    /// inside the end interval (a dip between the samples). A minimum at the end of the range is the
+    /// usual case in a modal analysis up to 1.5 × the critical speed, where the hunting mode's
+    /// damping is still falling; Brent's minimiser converges to such an end only linearly (about 35
+    /// evaluations of a 28 × 28 state matrix for a bogie vehicle), and would return the end sample.
+    fn minimum_is_at_the_end(
+        &self,
+        k: usize,
+        sampled: f64,
+        f: &impl Fn(f64) -> Result<Option<(f64, Complex64)>>,
+    ) -> Result<bool> {
+        let last = self.speeds.len() - 1;
+        if self.speeds.len() < 3 || (k != 0 && k != last) {
+            return Ok(false);
+        }
+        // The end sample and its two neighbours inside, nearest first.
+        let (inner, next) = if k == 0 { (1, 2) } else { (last - 1, last - 2) };
+        let (v0, v1, v2) = (self.speeds[k], self.speeds[inner], self.speeds[next]);
+        let (z0, z1, z2) = (sampled, self.least_sampled(inner), self.least_sampled(next));
+        if !(z1.is_finite() && z2.is_finite()) {
+            return Ok(false);
+        }
+        // The parabola's curvature and the position of its vertex (Newton's divided differences).
+        let d01 = (z1 - z0) / (v1 - v0);
+        let d12 = (z2 - z1) / (v2 - v1);
+        let curvature = (d12 - d01) / (v2 - v0);
+        if curvature > 0.0 {
+            let vertex = 0.5 * (v0 + v1) - d01 / (2.0 * curvature);
+            if (vertex - v0) * (vertex - v1) < 0.0 {
+                return Ok(false);
+            }
+        }
+        let probe = v0 + 1e-6 * (v1 - v0);
+        Ok(f(probe)?.is_some_and(|(d, _)| d >= sampled))
     }
 
     fn least_branch(&self, k: usize) -> usize {
@@ -427,6 +475,49 @@ mod tests {
         fn state_matrix(&self, v: f64) -> DMatrix<f64> {
             let z = 0.1 + (v - 0.537).powi(2);
             DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, -2.0 * z])
+        }
+    }
+
+    /// ζ(V) = 0.1 + (V − centre)², counting its state matrices.
+    struct DipAt {
+        centre: f64,
+        matrices: std::cell::Cell<usize>,
+    }
+    impl SpeedDependentSystem for DipAt {
+        fn coordinate_count(&self) -> usize {
+            1
+        }
+        fn coordinate(&self, _: usize) -> (String, String) {
+            ("q".into(), "body".into())
+        }
+        fn state_matrix(&self, v: f64) -> DMatrix<f64> {
+            self.matrices.set(self.matrices.get() + 1);
+            let z = 0.1 + (v - self.centre).powi(2);
+            DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, -2.0 * z])
+        }
+    }
+
+    /// A least damping ratio at an end of the swept range, falling towards it, is that end's sample,
+    /// found with one evaluation (not Brent's linear convergence onto the end); a minimum inside an end
+    /// interval, nearer the end than the next sample is (so that the end sample is the least one), is
+    /// still refined: the parabola through the three end samples shows it. Closed form: ζ_min = 0.1 at
+    /// V = centre, else 0.1 + (V − centre)² at the nearer end.
+    #[test]
+    fn a_minimum_at_an_end_of_the_range_costs_one_evaluation_and_one_inside_an_end_interval_is_refined() {
+        let speeds: Vec<f64> = (0..=10).map(|i| 0.1 * i as f64).collect();
+        for (centre, at, evaluations) in [(1.05, 1.0, Some(1)), (-0.05, 0.0, Some(1)), (0.98, 0.98, None), (0.02, 0.02, None)]
+        {
+            let system = DipAt { centre, matrices: std::cell::Cell::new(0) };
+            let sweep = modal_sweep(&system, &speeds).unwrap();
+            system.matrices.set(0);
+            let m = sweep.minimum_damping(&system).unwrap().unwrap();
+            let expected = 0.1 + (at - centre).powi(2);
+            assert!((m.speed - at).abs() <= 1e-6, "centre {centre}: minimum at {} for {at}", m.speed);
+            assert!((m.damping_ratio - expected).abs() <= 1e-12, "centre {centre}: {} for {expected}", m.damping_ratio);
+            match evaluations {
+                Some(n) => assert_eq!(system.matrices.get(), n, "centre {centre}"),
+                None => assert!(system.matrices.get() > 3, "centre {centre}: not refined"),
+            }
         }
     }
 
