@@ -57,11 +57,31 @@ pub struct ScanOptions {
     pub parameter_rtol: f64,
     /// Iteration budget of the root finder per crossing (default 200).
     pub max_root_iterations: usize,
+    /// Stop once the first loss of stability is known (default `false`): the grid is sampled left to
+    /// right only until [`FIRST_LOSS_MARGIN`] samples past the first grid interval whose ends go from
+    /// stable to unstable (or after the first sample, if that is already unstable), and only the
+    /// crossings up to the first destabilising one are solved. Every interval to the left of that
+    /// grid interval is sampled and refined as without the option, so [`StabilityScan::critical`] is
+    /// the same crossing; the later crossings and [`StabilityScan::abscissa_at_upper`] (then the
+    /// abscissa at the last sample taken) are not looked for.
+    pub stop_at_first_loss: bool,
 }
+
+/// Grid samples taken past the first stable-to-unstable grid interval when
+/// [`ScanOptions::stop_at_first_loss`] is set: two, so that the interval and
+/// its right neighbour keep the interpolation stencils (the four nearest
+/// samples) of the full grid.
+pub const FIRST_LOSS_MARGIN: usize = 2;
 
 impl Default for ScanOptions {
     fn default() -> Self {
-        Self { initial_intervals: 10, max_refinement_depth: 8, parameter_rtol: 1e-12, max_root_iterations: 200 }
+        Self {
+            initial_intervals: 10,
+            max_refinement_depth: 8,
+            parameter_rtol: 1e-12,
+            max_root_iterations: 200,
+            stop_at_first_loss: false,
+        }
     }
 }
 
@@ -206,12 +226,18 @@ where
         predicted: Vec::new(),
         samples: Vec::with_capacity(intervals.min(1024) + 1),
     };
-    scanner.initial_grid(lower, upper, intervals)?;
+    scanner.initial_grid(lower, upper, intervals, options.stop_at_first_loss)?;
     let Refinement { brackets, unresolved } = scanner.refine(options.max_refinement_depth)?;
 
     let absolute_floor = 1e-3 * (upper - lower);
-    let mut crossings = Vec::with_capacity(brackets.len());
+    let mut crossings: Vec<Crossing> = Vec::with_capacity(brackets.len());
+    let stable_at_lower = scanner.samples.first().is_some_and(|s| !unstable(s.abscissa));
     for bracket in brackets {
+        if options.stop_at_first_loss
+            && (!stable_at_lower || crossings.iter().any(|c| c.direction == CrossingDirection::Destabilising))
+        {
+            break;
+        }
         crossings.push(scanner.solve_crossing(bracket, rtol, absolute_floor, options.max_root_iterations)?);
     }
 
@@ -339,9 +365,17 @@ struct Scanner<F> {
 }
 
 impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
-    fn initial_grid(&mut self, lower: f64, upper: f64, intervals: usize) -> Result<()> {
+    /// Samples the grid; with `stop_at_first_loss`, only up to
+    /// [`FIRST_LOSS_MARGIN`] samples past the first stable-to-unstable
+    /// interval (at least four samples, the smallest stencil), or only the
+    /// first sample if it is unstable.
+    fn initial_grid(&mut self, lower: f64, upper: f64, intervals: usize, stop_at_first_loss: bool) -> Result<()> {
         let spacing = (upper - lower) / intervals as f64;
+        let mut stop_after: Option<usize> = None;
         for k in 0..=intervals {
+            if stop_after.is_some_and(|last| k > last) {
+                break;
+            }
             let p = if k == intervals { upper } else { lower + k as f64 * spacing };
             let mut values = self.evaluator.spectrum(p)?;
             let ambiguous = match self.samples.len() {
@@ -360,6 +394,15 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
                 unresolved: false,
                 ambiguous_from_left: ambiguous,
             });
+            if stop_at_first_loss && stop_after.is_none() {
+                let unstable_now = unstable(abscissa);
+                if k == 0 && unstable_now {
+                    // Unstable at the lower end: there is no critical speed to find.
+                    stop_after = Some(0);
+                } else if k > 0 && unstable_now && !unstable(self.samples[k - 1].abscissa) {
+                    stop_after = Some((k + FIRST_LOSS_MARGIN).max(3));
+                }
+            }
         }
         Ok(())
     }
@@ -798,6 +841,36 @@ mod tests {
         );
         assert!(matches!(result, Err(NumericError::RootFinderFailed { iterations: 3, .. })));
         assert_eq!(calls, 3);
+    }
+
+    /// `stop_at_first_loss` finds the same critical crossing as the scan of the whole interval, from
+    /// fewer evaluations: on `[[r, 1], [−1, r]]` (eigenvalues `r(p) ± i`) with `r = sin p − 0.5`,
+    /// stability is lost at `p = π/6` (closed form), regained at `5π/6`, lost again at `13π/6`; the full
+    /// scan reports all of them (and the regain at `17π/6`), the stopping one only the first. Unstable
+    /// at the lower end (`r = 0.5 − sin p`), it stops after one evaluation with the same verdict.
+    #[test]
+    fn stopping_at_the_first_loss_finds_the_same_critical_crossing_from_fewer_evaluations() {
+        let family = |r: fn(f64) -> f64| move |p: f64| Ok(DMatrix::from_row_slice(2, 2, &[r(p), 1.0, -1.0, r(p)]));
+        let full = ScanOptions { initial_intervals: 40, ..ScanOptions::default() };
+        let stopping = ScanOptions { stop_at_first_loss: true, ..full.clone() };
+        let hunting: fn(f64) -> f64 = |p| p.sin() - 0.5;
+        let whole = scan_stability(family(hunting), 0.0, 10.0, &full).unwrap();
+        let first = scan_stability(family(hunting), 0.0, 10.0, &stopping).unwrap();
+        assert_eq!(whole.crossings.len(), 4);
+        assert_eq!(first.crossings.len(), 1);
+        let (a, b) = (whole.critical().unwrap(), first.critical().unwrap());
+        assert!((b.parameter - std::f64::consts::FRAC_PI_6).abs() < 1e-11, "{}", b.parameter);
+        assert_eq!(a.parameter, b.parameter);
+        assert_eq!(a.eigenvalue, b.eigenvalue);
+        // π/6 lies in the grid's third interval [0.5, 0.75]: samples 0..=3, two more, and Brent's.
+        assert!(first.abscissa_samples.len() == 6, "{} samples", first.abscissa_samples.len());
+        assert!(first.evaluations < whole.evaluations / 3, "{} of {}", first.evaluations, whole.evaluations);
+        let unstable_at_start: fn(f64) -> f64 = |p| 0.5 - p.sin();
+        let whole = scan_stability(family(unstable_at_start), 0.0, 10.0, &full).unwrap();
+        let first = scan_stability(family(unstable_at_start), 0.0, 10.0, &stopping).unwrap();
+        assert_eq!(whole.verdict(), StabilityVerdict::UnstableAtLowerEnd);
+        assert_eq!(first.verdict(), StabilityVerdict::UnstableAtLowerEnd);
+        assert_eq!(first.evaluations, 1);
     }
 
     #[test]

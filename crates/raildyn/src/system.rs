@@ -264,7 +264,9 @@ const MAX_LN_SPEED_STEP: f64 = 0.1;
 
 /// Critical speed from the eigenvalues of any speed-dependent system on `[lower, upper]`
 /// (file units), scanned in `ln V` as [`crate::stability::critical_speed_from_eigenvalues`], on an
-/// initial grid no coarser than [`MAX_LN_SPEED_STEP`].
+/// initial grid no coarser than [`MAX_LN_SPEED_STEP`], sampled upwards only until the first loss of
+/// stability is bracketed ([`numeric::ScanOptions::stop_at_first_loss`]: the same crossing as a scan
+/// of the whole interval, with the grid above it left out).
 pub fn critical_speed_from_eigenvalues(
     system: &impl SpeedDependentSystem,
     lower: f64,
@@ -279,6 +281,9 @@ pub fn critical_speed_from_eigenvalues(
     let options = numeric::ScanOptions {
         parameter_rtol: 1e-15,
         initial_intervals: intervals.max(defaults.initial_intervals),
+        // Only the first loss is returned: the grid above it (most of four decades for a vehicle that
+        // hunts well inside them) is not sampled.
+        stop_at_first_loss: true,
         ..defaults
     };
     let scan = numeric::scan_stability(family, lower.ln(), upper.ln(), &options)
