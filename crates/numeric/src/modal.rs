@@ -505,7 +505,8 @@ mod tests {
     #[test]
     fn a_minimum_at_an_end_of_the_range_costs_one_evaluation_and_one_inside_an_end_interval_is_refined() {
         let speeds: Vec<f64> = (0..=10).map(|i| 0.1 * i as f64).collect();
-        for (centre, at, evaluations) in [(1.05, 1.0, Some(1)), (-0.05, 0.0, Some(1)), (0.98, 0.98, None), (0.02, 0.02, None)]
+        for (centre, at, evaluations) in
+            [(1.05, 1.0, Some(1)), (-0.05, 0.0, Some(1)), (0.98, 0.98, None), (0.02, 0.02, None)]
         {
             let system = DipAt { centre, matrices: std::cell::Cell::new(0) };
             let sweep = modal_sweep(&system, &speeds).unwrap();
