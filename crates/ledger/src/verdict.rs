@@ -123,3 +123,52 @@ impl ClaimResult {
 }
 
 pub use sigfig::sig;
+
+#[cfg(test)]
+mod mutation_kills {
+    use super::*;
+    use crate::claims::ClaimKind;
+
+    /// A value claim printed as `printed` whose raw-data computation gave `computed`, found a discrepancy.
+    fn value_discrepancy(printed: &str, computed: f64) -> ClaimResult {
+        ClaimResult {
+            id: "T-VALUE".into(),
+            source: String::new(),
+            topic: String::new(),
+            kind: ClaimKind::Value,
+            title: String::new(),
+            printed: printed.into(),
+            unit: None,
+            computed_raw: Some(computed),
+            computed_intermediates: None,
+            rel_error: None,
+            verdict: Verdict::Discrepancy,
+            diagnosis: None,
+            ocr_suspect: false,
+            derived_text: None,
+            derived_latex: None,
+            printed_latex: None,
+            checks: vec![],
+            locator: None,
+            ocr: None,
+            reading: None,
+            notes: vec![],
+            follows: None,
+            assumptions: vec![],
+        }
+    }
+
+    /// The rule is "at most one unit of the last printed digit off". A value exactly one unit off in
+    /// decimal is a hair more in binary (0.4 − 0.3 = 0.10000000000000003 > 0.1): the rule's slack of
+    /// 1e-9 relative is what keeps it rounding-level. Computed by hand: printed "0.3", its unit 0.1;
+    /// 0.4 is one unit off, 0.4000001 more than one.
+    #[test]
+    fn a_value_exactly_one_printed_unit_off_is_rounding_level() {
+        assert!(0.4_f64 - 0.3 > 0.1, "the binary difference this test is about");
+        assert_eq!(value_discrepancy("0.3", 0.4).grade(), Some("rounding-level"));
+        assert_eq!(value_discrepancy("0.3", 0.2).grade(), Some("rounding-level"));
+        assert_eq!(value_discrepancy("250", 251.0).grade(), Some("rounding-level"));
+        assert_eq!(value_discrepancy("0.3", 0.4000001).grade(), Some("number beyond rounding"));
+        assert_eq!(value_discrepancy("250", 251.001).grade(), Some("number beyond rounding"));
+    }
+}
