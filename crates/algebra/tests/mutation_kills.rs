@@ -1,6 +1,6 @@
 //! Checks written for mutants that survived `cargo mutants` (see docs/mutation-testing.md).
 
-use algebra::{IntPoly, last_hurwitz_minor};
+use algebra::{Factored, Hurwitz, IntPoly, Poly, RatFunc, Rational, RouthEvent, Var, last_hurwitz_minor, parse_poly};
 use num_bigint::BigInt;
 
 fn int_poly(coefficients: &[i128]) -> IntPoly {
@@ -44,4 +44,76 @@ fn last_hurwitz_minor_at_hadamards_bound_is_exact() {
     let x: i128 = (1 << 31) - 1;
     let got = last_hurwitz_minor(&[int_poly(&[x]), int_poly(&[-x]), int_poly(&[x]), int_poly(&[x])]);
     assert_eq!(got, int_poly(&[-2 * x * x]), "Δ₂ = a₁a₂ − a₀a₃ = −x² − x²");
+}
+
+fn p(text: &str) -> Poly {
+    parse_poly(text).unwrap_or_else(|e| panic!("{text}: {e}"))
+}
+
+fn hurwitz(text: &str) -> Hurwitz {
+    Hurwitz::new(&p(text), Var::new("s")).unwrap()
+}
+
+fn names_of_lienard_chipart(h: &Hurwitz) -> Vec<String> {
+    h.lienard_chipart().unwrap().into_iter().map(|c| c.name).collect()
+}
+
+#[test]
+fn lienard_chipart_takes_every_other_minor_below_the_last_for_odd_and_even_degrees() {
+    // Liénard–Chipart: with every pᵢ > 0, the minors Δ_{n−1}, Δ_{n−3}, … down to Δ₁ or Δ₂. For the
+    // quartic that is Δ₃, Δ₁ (tested in known_results.rs); here degree 5 (Δ₄, Δ₂) and 6 (Δ₅, Δ₃, Δ₁),
+    // where stepping down by anything but 2 lists other minors.
+    let quintic = hurwitz("a5*s^5 + a4*s^4 + a3*s^3 + a2*s^2 + a1*s + a0");
+    assert_eq!(names_of_lienard_chipart(&quintic), ["p5", "p4", "p3", "p2", "p1", "p0", "Delta4", "Delta2"]);
+    let conditions = quintic.lienard_chipart().unwrap();
+    // Δ₂ of the quintic by hand: the Hurwitz matrix starts [[a4, a2, …], [a5, a3, …]].
+    assert_eq!(conditions[7].expression, p("a4*a3 - a5*a2"));
+    let sextic = hurwitz("a6*s^6 + a5*s^5 + a4*s^4 + a3*s^3 + a2*s^2 + a1*s + a0");
+    assert_eq!(
+        names_of_lienard_chipart(&sextic),
+        ["p6", "p5", "p4", "p3", "p2", "p1", "p0", "Delta5", "Delta3", "Delta1"]
+    );
+    assert_eq!(sextic.lienard_chipart().unwrap()[9].expression, p("a5"));
+}
+
+#[test]
+fn the_boundary_of_a_quadratic_is_p0_and_p1() {
+    // s² + p₁s + p₀ has roots ±i√p₀ exactly when p₁ = 0 (and a root 0 when p₀ = 0): Δ₁ = p₁.
+    assert_eq!(hurwitz("s^2 + b*s + c").boundary().unwrap(), (p("c"), p("b")));
+    // A linear polynomial crosses only through zero; its "Δ₀" is the empty minor, 1.
+    assert_eq!(hurwitz("s + c").boundary().unwrap(), (p("c"), p("1")));
+}
+
+#[test]
+fn a_linear_polynomial_has_one_hurwitz_minor() {
+    // s + c: one root −c, stable iff c > 0; Δ₁ = c.
+    let h = hurwitz("2*s + c");
+    assert_eq!(h.degree(), 1);
+    assert_eq!(h.determinants().unwrap(), vec![p("c")]);
+}
+
+#[test]
+fn a_factor_equal_to_what_is_left_is_split_off() {
+    // 4a + 6b = 2 · (2a + 3b): with the candidate 2a + 3b the whole polynomial is the positive factor,
+    // and what is left is 1.
+    let f = Factored::split(&p("4*a + 6*b"), &[p("2*a + 3*b")]);
+    assert_eq!(f.constant, Rational::integer(2));
+    assert_eq!(f.positive_factors, vec![p("2*a + 3*b")]);
+    assert_eq!(f.core, p("1"));
+    // (2a + 3b)² b: the factor twice, the monomial b apart.
+    let f = Factored::split(&p("(2*a + 3*b)^2*b"), &[p("2*a + 3*b")]);
+    assert_eq!(f.positive_factors, vec![p("2*a + 3*b"), p("2*a + 3*b")]);
+    assert_eq!(f.core, p("1"));
+    assert_eq!(f.expand(), p("(2*a + 3*b)^2*b"));
+}
+
+#[test]
+fn routh_zero_row_of_an_odd_auxiliary_polynomial() {
+    // s³ + 4s: the s² row is zero; the auxiliary polynomial is the s³ row, s³ + 4s, and its derivative
+    // 3s² + 4 replaces the row. By hand: the s¹ entry (3·4 − 1·4)/3 = 8/3, the s⁰ entry (8/3·4 − 3·0)/(8/3) = 4.
+    let routh = hurwitz("s^3 + 4*s").routh_array().unwrap();
+    let c = |n: i64| RatFunc::constant(Rational::integer(n));
+    assert_eq!(routh.events, vec![RouthEvent::ZeroRow { row: 1, auxiliary: vec![c(0), c(4), c(0), c(1)] }]);
+    assert_eq!(routh.rows[1], vec![c(3), c(4)]);
+    assert_eq!(routh.first_column(), vec![c(1), c(3), RatFunc::constant(Rational::new(8, 3).unwrap()), c(4)]);
 }
