@@ -1,6 +1,6 @@
 //! Checks written for mutants that survived `cargo mutants` (see docs/mutation-testing.md).
 
-use algebra::{Factored, Hurwitz, IntPoly, Poly, RatFunc, Rational, RouthEvent, Var, last_hurwitz_minor, parse_poly};
+use algebra::{Factored, Hurwitz, IntPoly, Matrix, Poly, RatFunc, Rational, RouthEvent, Var, last_hurwitz_minor, parse_poly};
 use num_bigint::BigInt;
 
 fn int_poly(coefficients: &[i128]) -> IntPoly {
@@ -116,4 +116,31 @@ fn routh_zero_row_of_an_odd_auxiliary_polynomial() {
     assert_eq!(routh.events, vec![RouthEvent::ZeroRow { row: 1, auxiliary: vec![c(0), c(4), c(0), c(1)] }]);
     assert_eq!(routh.rows[1], vec![c(3), c(4)]);
     assert_eq!(routh.first_column(), vec![c(1), c(3), RatFunc::constant(Rational::new(8, 3).unwrap()), c(4)]);
+}
+
+/// The n × n diagonal matrix diag(1, 2, …, n), whose determinant is n!.
+fn factorial_diagonal(n: usize) -> Matrix<Rational> {
+    let mut m = Matrix::zeros(n, n);
+    for i in 0..n {
+        m.set(i, i, Rational::integer(i as i64 + 1));
+    }
+    m
+}
+
+fn factorial(n: i64) -> Rational {
+    (1..=n).fold(Rational::ONE, |acc, k| &acc * &Rational::integer(k))
+}
+
+#[test]
+fn expansion_by_minors_works_up_to_16_by_16_and_refuses_more() {
+    // The documented limit (module doc: at most n·2^(n−1) products, used up to n = 16).
+    assert_eq!(factorial_diagonal(16).det_minors().unwrap(), factorial(16));
+    assert!(factorial_diagonal(17).det_minors().is_err());
+}
+
+#[test]
+fn a_sparse_matrix_beyond_16_by_16_has_its_determinant() {
+    // det picks Berkowitz for n > 16 whatever the density: diag(1, …, 17), density 1/17, has det 17!.
+    assert_eq!(factorial_diagonal(17).det().unwrap(), factorial(17));
+    assert_eq!(factorial_diagonal(20).det().unwrap(), factorial(20));
 }
