@@ -1,6 +1,8 @@
 //! Checks written for mutants that survived `cargo mutants` (see docs/mutation-testing.md).
 
-use algebra::{Factored, Hurwitz, IntPoly, Matrix, Poly, RatFunc, Rational, RouthEvent, Var, last_hurwitz_minor, parse_poly};
+use algebra::{
+    Factored, Hurwitz, IntPoly, Matrix, Poly, RatFunc, Rational, RouthEvent, Var, last_hurwitz_minor, parse_poly,
+};
 use num_bigint::BigInt;
 
 fn int_poly(coefficients: &[i128]) -> IntPoly {
@@ -143,4 +145,14 @@ fn a_sparse_matrix_beyond_16_by_16_has_its_determinant() {
     // det picks Berkowitz for n > 16 whatever the density: diag(1, …, 17), density 1/17, has det 17!.
     assert_eq!(factorial_diagonal(17).det().unwrap(), factorial(17));
     assert_eq!(factorial_diagonal(20).det().unwrap(), factorial(20));
+}
+
+#[test]
+fn a_candidate_with_a_monomial_factor_splits_off_its_positive_part() {
+    // (2a + 3b)(a − b) with the candidate a(2a + 3b), as a Hurwitz minor's candidates carry w: the
+    // candidate's monomial a is no factor of the polynomial, its positive part 2a + 3b is.
+    let f = Factored::split(&p("(2*a + 3*b)*(a - b)"), &[p("a*(2*a + 3*b)")]);
+    assert_eq!(f.positive_factors, vec![p("2*a + 3*b")]);
+    assert_eq!(f.core, p("a - b"));
+    assert_eq!(f.expand(), p("(2*a + 3*b)*(a - b)"));
 }
