@@ -156,3 +156,11 @@ fn a_candidate_with_a_monomial_factor_splits_off_its_positive_part() {
     assert_eq!(f.core, p("a - b"));
     assert_eq!(f.expand(), p("(2*a + 3*b)*(a - b)"));
 }
+
+#[test]
+fn the_coefficients_are_those_of_the_normalised_polynomial_from_the_lowest_power() {
+    // −s² − 3s − 2 is normalised to s² + 3s + 2 (roots −1, −2 unchanged): [p₀, p₁, p₂] = [2, 3, 1].
+    let h = hurwitz("-s^2 - 3*s - 2");
+    assert_eq!(h.coefficients(), [p("2"), p("3"), p("1")]);
+    assert_eq!(hurwitz("a*s^3 + b").coefficients(), [p("b"), p("0"), p("0"), p("a")]);
+}
