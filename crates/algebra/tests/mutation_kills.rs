@@ -164,3 +164,14 @@ fn the_coefficients_are_those_of_the_normalised_polynomial_from_the_lowest_power
     assert_eq!(h.coefficients(), [p("2"), p("3"), p("1")]);
     assert_eq!(hurwitz("a*s^3 + b").coefficients(), [p("b"), p("0"), p("0"), p("a")]);
 }
+
+#[test]
+fn routh_arrays_of_a_linear_and_a_quadratic_polynomial() {
+    // Routh's table by hand. s² + 3s + 2: rows [1, 2], [3, 0], then (3·2 − 1·0)/3 = 2. 2s + 5: [2], [5].
+    let c = |n: i64| RatFunc::constant(Rational::integer(n));
+    let routh = hurwitz("s^2 + 3*s + 2").routh_array().unwrap();
+    assert_eq!(routh.rows, vec![vec![c(1), c(2)], vec![c(3), c(0)], vec![c(2), c(0)]]);
+    assert!(routh.events.is_empty());
+    let routh = hurwitz("2*s + 5").routh_array().unwrap();
+    assert_eq!(routh.rows, vec![vec![c(2)], vec![c(5)]]);
+}
