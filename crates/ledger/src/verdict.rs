@@ -164,7 +164,8 @@ mod mutation_kills {
     /// 0.4 is one unit off, 0.4000001 more than one.
     #[test]
     fn a_value_exactly_one_printed_unit_off_is_rounding_level() {
-        assert!(0.4_f64 - 0.3 > 0.1, "the binary difference this test is about");
+        let (printed, computed) = (0.3_f64, 0.4_f64);
+        assert!(computed - printed > 0.1, "the binary difference this test is about");
         assert_eq!(value_discrepancy("0.3", 0.4).grade(), Some("rounding-level"));
         assert_eq!(value_discrepancy("0.3", 0.2).grade(), Some("rounding-level"));
         assert_eq!(value_discrepancy("250", 251.0).grade(), Some("rounding-level"));
