@@ -175,3 +175,16 @@ fn routh_arrays_of_a_linear_and_a_quadratic_polynomial() {
     let routh = hurwitz("2*s + 5").routh_array().unwrap();
     assert_eq!(routh.rows, vec![vec![c(2)], vec![c(5)]]);
 }
+
+#[test]
+fn density_is_the_fraction_of_nonzero_entries() {
+    // Public, and what Matrix::det chooses its method by: [[1, 0], [2, 3]] has 3 of 4 entries non-zero.
+    let m = Matrix::from_rows(vec![
+        vec![Rational::integer(1), Rational::ZERO],
+        vec![Rational::integer(2), Rational::integer(3)],
+    ])
+    .unwrap();
+    assert_eq!(m.density(), 0.75);
+    assert_eq!(factorial_diagonal(4).density(), 0.25);
+    assert_eq!(Matrix::<Rational>::zeros(0, 0).density(), 0.0);
+}
