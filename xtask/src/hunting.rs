@@ -10,7 +10,8 @@
 
 use crate::output;
 use charts::render_svg;
-use hunting::branch::{BranchPoint, Fold};
+use hunting::branch::{BranchPoint, Fold, Grazing};
+use hunting::families::{Family, LinearHopf};
 use hunting::study::{HuntingStudy, RampComparison};
 use hunting::{HuntingVehicle, WheelRailGeometry, study};
 use sigfig::sig;
@@ -83,6 +84,59 @@ fn fold_json(f: &Fold) -> serde_json::Value {
     j
 }
 
+/// A grazing: its cycle's point, the wheelset, what it touches and where.
+fn grazing_json(g: &Grazing) -> serde_json::Value {
+    let mut j = point_json(&g.point);
+    j["wheelset"] = g.wheelset.as_str().into();
+    j["axle"] = g.axle.into();
+    j["limit"] = g.limit.name().into();
+    j["touches"] = number(g.touches);
+    j["by"] = if g.maximum { "largest" } else { "least" }.into();
+    j["refined"] = g.refined.into();
+    j["after_point"] = g.after.into();
+    j
+}
+
+/// A Hopf point of the equilibrium (a linear mode crossing into instability).
+fn linear_hopf_json(m: &LinearHopf) -> serde_json::Value {
+    serde_json::json!({
+        "speed": number(m.speed),
+        "frequency_hz": number(m.frequency_hz()),
+        "dominant_body": m.dominant_body,
+        "body_shares": m.shares.iter().zip(&m.phases).map(|((b, x), (_, phase))| serde_json::json!({ "body": b, "share": number(*x), "phase_deg": number(*phase) })).collect::<Vec<_>>(),
+    })
+}
+
+/// A family label: the mode (index into `linear_hopf_points`, its frequency and body) or unknown.
+fn family_json(f: Option<&Family>, modes: &[LinearHopf]) -> serde_json::Value {
+    let Some(f) = f else { return serde_json::Value::Null };
+    let mode = f.mode.and_then(|k| modes.get(k));
+    serde_json::json!({
+        "mode": f.mode,
+        "hopf_speed": mode.map_or(serde_json::Value::Null, |m| number(m.speed)),
+        "frequency_hz": mode.map_or(serde_json::Value::Null, |m| number(m.frequency_hz())),
+        "dominant_body": mode.map(|m| m.dominant_body.clone()),
+        "modal_assurance": number(f.assurance),
+        "from": f.from,
+    })
+}
+
+/// A family in words.
+fn family_words(f: Option<&Family>, modes: &[LinearHopf]) -> String {
+    match f {
+        None => "unknown (its shape could not be integrated)".to_owned(),
+        Some(f) => match f.mode.and_then(|k| modes.get(k)) {
+            Some(m) => format!("the {} (MAC {}, from {})", m.name(), sig(f.assurance, 4), f.from),
+            None => format!(
+                "unknown (the largest MAC with a Hopf point's mode is {}, below {}; from {})",
+                sig(f.assurance, 3),
+                hunting::families::FAMILY_ASSURANCE,
+                f.from
+            ),
+        },
+    }
+}
+
 fn ramp_json(r: &RampComparison) -> serde_json::Value {
     serde_json::json!({
         "rate": number(r.ramp.settings.rate),
@@ -114,15 +168,23 @@ fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Va
         "nonlinear_critical_speed": s.nonlinear_critical.as_ref().map_or(serde_json::Value::Null, |n| number(n.speed)),
         "nonlinear_critical_speed_fold": s.nonlinear_critical.as_ref().ok().and_then(|n| n.fold.as_ref()).map_or(serde_json::Value::Null, fold_json),
         "nonlinear_critical_speed_how": s.nonlinear_critical.as_ref().map_or_else(|e| e.clone(), |n| n.how.clone()),
+        "linear_hopf_points": s.linear_hopf.iter().map(linear_hopf_json).collect::<Vec<_>>(),
         "branches": s.branches.iter().map(|b| serde_json::json!({
             "origin": b.origin,
             "end": b.end.to_string(),
+            "family": family_json(b.family.as_ref(), &s.linear_hopf),
             "points": b.points.iter().map(point_json).collect::<Vec<_>>(),
             "folds": b.folds.iter().map(fold_json).collect::<Vec<_>>(),
+            "grazings": b.grazings.iter().map(grazing_json).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
         "ramp_downs": s.ramps.iter().map(ramp_json).collect::<Vec<_>>(),
-        "report_cycles": s.report_cycles.iter().map(|(v, r)| match r {
-            Ok(p) => point_json(p),
+        "report_cycles": s.report_cycles.iter().zip(&s.report_families).map(|((v, r), f)| match r {
+            Ok(p) => {
+                let mut j = point_json(p);
+                j["family"] = family_json(f.as_ref().map(|(f, _)| f), &s.linear_hopf);
+                j["shot_from_branch"] = f.as_ref().map(|(_, k)| *k).into();
+                j
+            }
             Err(e) => serde_json::json!({ "speed": number(*v), "error": e }),
         }).collect::<Vec<_>>(),
         "warnings": s.warnings,
@@ -204,6 +266,16 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
             let _ = writeln!(r, "| Hopf bifurcation | none: {e} |");
         }
     }
+    for (k, m) in s.linear_hopf.iter().enumerate().skip(1) {
+        let _ = writeln!(
+            r,
+            "| Hopf point {} of the equilibrium | {} {speed}, {} Hz, mostly {} |",
+            k + 1,
+            sig(m.speed, 7),
+            sig(m.frequency_hz(), 5),
+            m.dominant_body
+        );
+    }
     match &s.nonlinear_critical {
         Ok(n) => {
             let _ = writeln!(r, "| nonlinear critical speed | {} {speed}: {} |", sig(n.speed, 6), n.how);
@@ -220,6 +292,26 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
         sig(s.energy.dissipation, 5),
         sig(s.energy.relative_imbalance(), 2)
     );
+    if s.linear_hopf.len() > 1 {
+        r.push_str("\n## Hopf points of the equilibrium (the families of cycles)\n\n| | speed | frequency (Hz) | body: share, phase of its first coordinate |\n|---|---|---|---|\n");
+        for (k, m) in s.linear_hopf.iter().enumerate() {
+            let bodies: Vec<String> = m
+                .shares
+                .iter()
+                .zip(&m.phases)
+                .filter(|((_, x), _)| *x >= 0.01)
+                .map(|((b, x), (_, phase))| format!("{b}: {}, {}°", sig(*x, 2), sig(*phase, 3)))
+                .collect();
+            let _ = writeln!(
+                r,
+                "| mode {} | {} | {} | {} |",
+                k + 1,
+                sig(m.speed, 7),
+                sig(m.frequency_hz(), 5),
+                bodies.join("; ")
+            );
+        }
+    }
     r.push_str("\n## Ramp-downs (the independent method)\n\n| rate | settled amplitude | decay threshold | decayed at | expected | agrees |\n|---|---|---|---|---|---|\n");
     for c in &s.ramps {
         let _ = writeln!(
@@ -247,30 +339,61 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
     );
     if !s.report_cycles.is_empty() {
         r.push_str(
-            "\n## Cycles at the chosen speeds\n\n| speed | amplitude | frequency (Hz) | stable |\n|---|---|---|---|\n",
+            "\n## Cycles at the chosen speeds\n\n| speed | amplitude | frequency (Hz) | stable | family | shot from |\n|---|---|---|---|---|---|\n",
         );
-        for (v, c) in &s.report_cycles {
+        for ((v, c), f) in s.report_cycles.iter().zip(&s.report_families) {
             match c {
                 Ok(p) => {
                     let _ = writeln!(
                         r,
-                        "| {} | {} | {} | {} |",
+                        "| {} | {} | {} | {} | {} | {} |",
                         sig(*v, 5),
                         sig(p.amplitude, 4),
                         sig(1.0 / p.period, 5),
-                        p.stable
+                        p.stable,
+                        family_words(f.as_ref().map(|(f, _)| f), &s.linear_hopf),
+                        f.as_ref().map_or("—".to_owned(), |(_, k)| format!("branch {}", k + 1))
                     );
                 }
                 Err(e) => {
-                    let _ = writeln!(r, "| {} | — | — | {e} |", sig(*v, 5));
+                    let _ = writeln!(r, "| {} | — | — | {e} | — | — |", sig(*v, 5));
                 }
             }
         }
     }
     r.push_str("\n## Figures\n\n![bifurcation diagram](bifurcation.svg)\n\n![ramp-down](ramp-down.svg)\n\n![phase portrait](phase-portrait.svg)\n");
     r.push_str("\n## Branches\n\n");
-    for b in &s.branches {
-        let _ = writeln!(r, "From {} ({} cycles; ended: {}):\n", b.origin, b.points.len(), b.end);
+    r.push_str(
+        "Families: a cycle belongs to the family of the linear mode (Hopf point) whose displacement shape its \
+         fundamental harmonic matches, by the modal assurance criterion MAC ≥ 0.9; a branch is labelled by its cycle \
+         of least amplitude. Grazings: the cycle whose largest (or least) y + aψ of a wheelset is exactly at the \
+         flange clearance, located on the branch by Brent's method; the branch steps across it.\n\n",
+    );
+    for (k, b) in s.branches.iter().enumerate() {
+        let _ = writeln!(
+            r,
+            "Branch {}, from {} ({} cycles; ended: {}); family: {}.\n",
+            k + 1,
+            b.origin,
+            b.points.len(),
+            b.end,
+            family_words(b.family.as_ref(), &s.linear_hopf)
+        );
+        for g in &b.grazings {
+            let _ = writeln!(
+                r,
+                "- grazing after point {}: V = {} {speed}, amplitude {}, period {}: {}{}",
+                g.after + 1,
+                sig(g.point.speed, 7),
+                sig(g.point.amplitude, 5),
+                sig(g.point.period, 6),
+                g.describe(),
+                if g.refined { "" } else { " (not refined)" }
+            );
+        }
+        if !b.grazings.is_empty() {
+            r.push('\n');
+        }
         for f in &b.folds {
             let _ = writeln!(
                 r,
@@ -362,6 +485,15 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
         ),
         Err(e) => println!("  Hopf bifurcation          none: {e}"),
     }
+    for m in s.linear_hopf.iter().skip(1) {
+        println!("  further Hopf point        {} {speed}: {}", sig(m.speed, 7), m.name());
+    }
+    for (k, b) in s.branches.iter().enumerate() {
+        println!("  branch {}                  family: {}", k + 1, family_words(b.family.as_ref(), &s.linear_hopf));
+        for g in &b.grazings {
+            println!("    grazing at {} {speed}: {}", sig(g.point.speed, 7), g.describe());
+        }
+    }
     match &s.nonlinear_critical {
         Ok(n) => println!("  nonlinear critical speed  {} {speed} ({})", sig(n.speed, 6), n.how),
         Err(e) => println!("  nonlinear critical speed  not found: {e}"),
@@ -374,15 +506,16 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
             c.expected_decay_speed.map_or("—".into(), |v| format!("{} {speed}", sig(v, 5)))
         );
     }
-    for (v, c) in &s.report_cycles {
+    for ((v, c), f) in s.report_cycles.iter().zip(&s.report_families) {
         match c {
             Ok(p) => println!(
-                "  cycle at {} {speed}       amplitude {} {}, {} Hz, {}",
+                "  cycle at {} {speed}       amplitude {} {}, {} Hz, {}; family: {}",
                 sig(*v, 4),
                 sig(p.amplitude, 4),
                 units.0,
                 sig(1.0 / p.period, 4),
-                if p.stable { "stable" } else { "unstable" }
+                if p.stable { "stable" } else { "unstable" },
+                family_words(f.as_ref().map(|(f, _)| f), &s.linear_hopf)
             ),
             Err(e) => println!("  cycle at {} {speed}       {e}", sig(*v, 4)),
         }

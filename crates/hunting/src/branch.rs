@@ -12,6 +12,13 @@
 //!   wheelset over the cycle ([`crate::cycles::amplitude_over`], one plain integration per point);
 //!   continuation's own measure (the state's max-norm) only ends a branch at the Hopf point,
 //!   where it falls below [`BranchSettings::min_state_amplitude`].
+//! * Grazings: where the cycle of a wheelset starts (or stops) touching its flange — the largest
+//!   `y_w = y + aψ` over the cycle crosses `δ` (or the least crosses `−δ`) — numeric's
+//!   continuation locates the cycle whose extreme `y_w` is exactly `±δ` (Brent's method on the
+//!   arclength, on the flange's switching functions' ranges over the orbit) and steps across it
+//!   (see [`numeric::continue_periodic_orbits`]); each is kept as a [`Grazing`] with its wheelset.
+//!   The ends of a profile pair's geometry table are switching surfaces too, and a cycle that
+//!   reaches one is recorded the same way ([`GrazedLimit::GeometryTable`]).
 //! * A branch ends where the speed leaves the range, at the Hopf point, after
 //!   [`BranchSettings::max_points`] points, or where the step falls below its smallest (the
 //!   reason is kept in words).
@@ -94,6 +101,65 @@ pub struct Fold {
     pub refined: bool,
 }
 
+/// What a grazing cycle touches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GrazedLimit {
+    /// The flange: `y_w = ±δ`.
+    Flange,
+    /// The end of the profile pair's geometry table, `y_w = ±range`, beyond which only the flange acts.
+    GeometryTable,
+}
+
+impl GrazedLimit {
+    /// `"flange"` or `"geometry_table_end"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            GrazedLimit::Flange => "flange",
+            GrazedLimit::GeometryTable => "geometry_table_end",
+        }
+    }
+}
+
+/// A grazing on a branch: the cycle at which a wheelset's extreme lateral displacement `y_w`
+/// over the cycle equals a limit `±δ` (or `±range` of a geometry table), between two branch
+/// points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grazing {
+    /// The cycle there (amplitude of the reference wheelset, as every branch point).
+    pub point: BranchPoint,
+    /// The index of the branch point before it.
+    pub after: usize,
+    /// The wheelset (index into [`NonlinearVehicle::axles`]).
+    pub axle: usize,
+    /// Its name.
+    pub wheelset: String,
+    /// What it touches.
+    pub limit: GrazedLimit,
+    /// The value of `y_w` touched (`+δ` or `−δ`, file length unit).
+    pub touches: f64,
+    /// The cycle's largest `y_w` is the one at the limit (`false`: its least).
+    pub maximum: bool,
+    /// Located by the root finder; `false`: it failed and `point` is the branch point past it.
+    pub refined: bool,
+}
+
+impl Grazing {
+    /// In words: which wheelset touches what at which speed.
+    pub fn describe(&self) -> String {
+        let what = match self.limit {
+            GrazedLimit::Flange => "the flange",
+            GrazedLimit::GeometryTable => "the end of the geometry table",
+        };
+        let extreme = if self.maximum { "largest" } else { "least" };
+        format!(
+            "{} ({}): the cycle's {extreme} y + aψ reaches {what} at y + aψ = {}",
+            self.wheelset,
+            if self.axle == 0 { "the leading wheelset".to_owned() } else { format!("wheelset {}", self.axle + 1) },
+            sigfig::sig(self.touches, 4)
+        )
+    }
+}
+
 /// Why a branch ended.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum BranchEnd {
@@ -127,8 +193,30 @@ pub struct Branch {
     pub points: Vec<BranchPoint>,
     /// The folds located between them.
     pub folds: Vec<Fold>,
+    /// The grazings located between them, in the order followed.
+    pub grazings: Vec<Grazing>,
     /// Why it ended.
     pub end: BranchEnd,
+    /// The family of cycles it belongs to, once labelled ([`crate::families`]).
+    pub family: Option<crate::families::Family>,
+}
+
+/// The wheelset, the limit and the value of `y_w` of switching surface `surface` of `vehicle`
+/// (the order of model.rs: two flange surfaces `y_w − δ`, `y_w + δ` per wheelset, then with a
+/// profile pair two per wheelset at the table's ends).
+fn surface_meaning(vehicle: &NonlinearVehicle, surface: usize) -> Option<(usize, GrazedLimit, f64)> {
+    let axles = vehicle.axles().len();
+    let mut limits = Vec::new();
+    if let Some(f) = vehicle.nonlinearity().flange {
+        limits.push((GrazedLimit::Flange, f.clearance));
+    }
+    if let crate::WheelRailGeometry::Profiles(p) = vehicle.geometry() {
+        limits.push((GrazedLimit::GeometryTable, p.range));
+    }
+    let (limit, value) = *limits.get(surface / (2 * axles))?;
+    let within = surface % (2 * axles);
+    let sign = if within % 2 == 0 { 1.0 } else { -1.0 };
+    Some((within / 2, limit, sign * value))
 }
 
 /// Settings of [`continue_branch`].
@@ -195,13 +283,27 @@ pub fn continue_branch(
         .iter()
         .map(|f| Ok(Fold { point: point(&f.point)?, after: f.after, refined: f.refined }))
         .collect::<Result<Vec<_>, String>>()?;
+    let mut grazings = Vec::new();
+    for g in &continued.grazings {
+        let Some((axle, limit, touches)) = surface_meaning(vehicle, g.surface) else { continue };
+        grazings.push(Grazing {
+            point: point(&g.point)?,
+            after: g.after,
+            axle,
+            wheelset: vehicle.axles()[axle].name.clone(),
+            limit,
+            touches,
+            maximum: g.maximum,
+            refined: g.refined,
+        });
+    }
     let end = match continued.stop {
         StopReason::ParameterRange => BranchEnd::SpeedRange,
         StopReason::AmplitudeRange => BranchEnd::HopfPoint,
         StopReason::MaxPoints => BranchEnd::MaxPoints,
         StopReason::StepTooSmall(e) => BranchEnd::StepTooSmall(e.to_string()),
     };
-    Ok(Branch { origin: origin.into(), points, folds, end })
+    Ok(Branch { origin: origin.into(), points, folds, grazings, end, family: None })
 }
 
 /// The lowest speed at which a stable cycle of `branch` exists, and how it was found: the

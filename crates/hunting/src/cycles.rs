@@ -19,6 +19,12 @@ use crate::model::NonlinearVehicle;
 /// Points of the continuous extension sampled per step for the amplitude.
 pub const SAMPLES_PER_STEP: usize = 8;
 
+/// Gauss–Legendre nodes, 5 points on [0, 1] (for integrals over a cycle, step by step).
+pub const GAUSS_NODES: [f64; 5] = [0.046910077030668, 0.230765344947158, 0.5, 0.769234655052842, 0.953089922969332];
+/// Their weights.
+pub const GAUSS_WEIGHTS: [f64; 5] =
+    [0.118463442528095, 0.239314335249683, 0.284444444444444, 0.239314335249683, 0.118463442528095];
+
 /// A hunting cycle at one speed.
 #[derive(Clone, Debug)]
 pub struct Cycle {
@@ -176,15 +182,11 @@ pub fn energy_balance(
     speed: f64,
     integrator: &Dopri5Options,
 ) -> Result<EnergyBalance, String> {
-    // Gauss–Legendre, 5 points on [0, 1].
-    const NODES: [f64; 5] = [0.046910077030668, 0.230765344947158, 0.5, 0.769234655052842, 0.953089922969332];
-    const WEIGHTS: [f64; 5] =
-        [0.118463442528095, 0.239314335249683, 0.284444444444444, 0.239314335249683, 0.118463442528095];
     let mut balance = EnergyBalance { creep_work: 0.0, dissipation: 0.0, creep_work_magnitude: 0.0 };
     let mut x = vec![0.0; vehicle.dimension()];
     observe_over(vehicle, x0, period, speed, integrator, |step| {
         let (t0, t1) = (step.start_time(), step.end_time());
-        for (node, weight) in NODES.iter().zip(WEIGHTS) {
+        for (node, weight) in GAUSS_NODES.iter().zip(GAUSS_WEIGHTS) {
             step.state_at(t0 + (t1 - t0) * node, &mut x);
             let (creep, dissipation) = vehicle.powers(&x, speed);
             balance.creep_work += weight * (t1 - t0) * creep;

@@ -1,5 +1,6 @@
 //! The study's figures, described as [`charts::Chart`]s: the bifurcation diagram (stable and
-//! unstable branches, the ramp-down's peaks), the ramp-down's time history and the phase
+//! unstable branches, their folds and grazings, the Hopf points beyond the first, the ramp-down's
+//! peaks), the ramp-down's time history and the phase
 //! portrait of the large-amplitude cycle. Lengths and speeds in the file's units.
 
 use charts::{Chart, Marker, Series, SeriesStyle, VLine};
@@ -61,6 +62,21 @@ pub fn bifurcation_diagram(study: &HuntingStudy, length: &str, speed: &str) -> C
     for fold in study.branches.iter().flat_map(|b| &b.folds) {
         let label = format!("fold of cycles at {} {speed}", sigfig::sig(fold.point.speed, 5));
         chart = chart.with_marker(Marker::new(label, fold.point.speed, fold.point.amplitude));
+    }
+    // A symmetric cycle touches both flanges at once: one marker per grazing cycle.
+    let mut grazed: Vec<(f64, f64, &str)> = Vec::new();
+    for g in study.branches.iter().flat_map(|b| &b.grazings) {
+        if !grazed.iter().any(|&(v, _, w)| v == g.point.speed && w == g.wheelset) {
+            grazed.push((g.point.speed, g.point.amplitude, &g.wheelset));
+        }
+    }
+    for (v, a, wheelset) in grazed {
+        let label = format!("grazing ({wheelset}) at {} {speed}", sigfig::sig(v, 5));
+        chart = chart.with_marker(Marker::new(label, v, a));
+    }
+    for mode in study.linear_hopf.iter().skip(1) {
+        let label = format!("Hopf point of the {} Hz mode", sigfig::sig(mode.frequency_hz(), 4));
+        chart = chart.with_marker(Marker::new(label, mode.speed, 0.0));
     }
     if let Ok(nc) = &study.nonlinear_critical
         && nc.fold.is_none()

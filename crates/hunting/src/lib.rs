@@ -8,11 +8,14 @@
 //! * [`model`]: [`NonlinearVehicle`], every kind raildyn derives as a [`numeric::VectorField`]
 //!   `x' = f(x, V)` with exact Jacobian, `∂f/∂V` and the flange's switching surfaces;
 //! * [`geometry`]: the optional nonlinear wheel–rail geometry, `Δr(y)` and the gravitational
-//!   force from the contact angles of a profile pair (crate `profile`), interpolated monotonically.
+//!   force from the contact angles of a profile pair (crate `profile`), interpolated monotonically;
+//! * [`families`]: every Hopf point of the equilibrium and which linear mode's family a cycle
+//!   belongs to.
 
 pub mod branch;
 pub mod creep;
 pub mod cycles;
+pub mod families;
 pub mod figures;
 pub mod file;
 pub mod geometry;

@@ -11,6 +11,9 @@
 //!    stable cycle of the large-amplitude branch exists: the located fold of cycles where the
 //!    stable branch turns, or `V_c` where it shrinks into a supercritical Hopf point with no fold
 //!    below.
+//!    Every further Hopf point of the equilibrium in the range (another mode crossing into
+//!    instability, [`crate::families`]) starts a branch of its own in the same way, and every
+//!    branch and reported cycle is labelled by the family (linear mode) it belongs to.
 //! 5. Ramp-downs at the file's rate (default [`DEFAULT_RAMP_FRACTION`] × `V_c` per second) and half
 //!    of it, from the top of the range, the independent second method. The speed where the
 //!    motion decays lags the nonlinear critical speed `V_nl`; once the cycle is gone the motion
@@ -32,6 +35,7 @@
 use crate::branch::{Branch, BranchEnd, BranchPoint, BranchSettings, Fold, continue_branch, lowest_stable_speed};
 use crate::creep::CreepLaw;
 use crate::cycles::{EnergyBalance, axle_history, energy_balance, shoot_cycle, shooting_options};
+use crate::families::{Family, LinearHopf, family_of, fundamental_harmonic, linear_hopf_points};
 use crate::file::HuntingVehicle;
 use crate::hopf::{HopfPoint, HopfType, hopf_point};
 use crate::model::{NonlinearVehicle, linear_critical_speed};
@@ -43,6 +47,9 @@ pub const DEFAULT_RAMP_FRACTION: f64 = 0.01;
 
 /// Speed steps of a branch over the speed range, unless the file says otherwise.
 pub const BRANCH_STEPS: usize = 40;
+
+/// Hopf points above `V_c` from which a branch is started (each costs a branch).
+pub const MAX_FURTHER_HOPF_BRANCHES: usize = 2;
 
 /// The nonlinear critical speed and how it was found.
 #[derive(Clone, Debug)]
@@ -82,6 +89,8 @@ pub struct HuntingStudy {
     pub hopf: Result<HopfPoint, String>,
     /// The speed range of the diagram.
     pub speed_range: (f64, f64),
+    /// Every Hopf point of the equilibrium in the range (the first is `V_c`), by speed.
+    pub linear_hopf: Vec<LinearHopf>,
     /// The branches.
     pub branches: Vec<Branch>,
     /// The nonlinear critical speed, or why none was found.
@@ -90,6 +99,9 @@ pub struct HuntingStudy {
     pub ramps: Vec<RampComparison>,
     /// Cycles at the file's report speeds (or why none).
     pub report_cycles: Vec<(f64, Result<BranchPoint, String>)>,
+    /// The family of each report cycle (`None` where there is no cycle or its shape could not be
+    /// integrated), and the index of the branch it was shot from.
+    pub report_families: Vec<Option<(Family, usize)>>,
     /// Energy balance of the large-amplitude cycle at the top speed.
     pub energy: EnergyBalance,
     /// `(y + aψ, its rate)` over the large-amplitude cycle at the top speed.
@@ -182,18 +194,51 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     };
     let large = continue_branch(&vehicle, &top, false, &settings, "the large-amplitude cycle at the top speed")?;
     let mut branches = vec![large];
-    if let Ok(h) = &hopf {
+    // From a small cycle near a Hopf point (its local analysis), away from it.
+    let from_hopf = |h: &HopfPoint, origin: &str| -> Result<Option<Branch>, String> {
         let side = if h.kind == HopfType::Supercritical { 1.0 } else { -1.0 };
         // Start where the predicted amplitude is 2 % of the top cycle's (small, but well above
         // the Hopf point's singular shooting).
         let target = 0.02 * top_cycle.amplitude;
         let excess = h.coefficient.abs() * target.powi(h.degree as i32 - 1) / h.growth_rate_slope;
-        let speed = vc + side * excess.min(0.5 * step);
-        if let Some(r) = h.predicted_amplitude(speed)
-            && let Ok(c) =
-                shoot_cycle(&vehicle, &h.cycle_state(r, 0.0), 2.0 * std::f64::consts::PI / omega, speed, 0, &options)
+        let speed = h.critical_speed + side * excess.min(0.5 * step);
+        let period = 2.0 * std::f64::consts::PI / h.frequency;
+        match h
+            .predicted_amplitude(speed)
+            .map(|r| shoot_cycle(&vehicle, &h.cycle_state(r, 0.0), period, speed, 0, &options))
         {
-            branches.push(continue_branch(&vehicle, &c, side > 0.0, &settings, "the Hopf point")?);
+            Some(Ok(c)) => continue_branch(&vehicle, &c, side > 0.0, &settings, origin).map(Some),
+            _ => Ok(None),
+        }
+    };
+    if let Ok(h) = &hopf
+        && let Some(b) = from_hopf(h, "the Hopf point")?
+    {
+        branches.push(b);
+    }
+    // Every further Hopf point of the range (another mode becoming unstable above V_c) starts a
+    // branch of its own family; its cycles are unstable (the first mode is unstable there).
+    let linear_hopf = linear_hopf_points(&vehicle, speed_range)?;
+    if nonlinearity.creep_law != CreepLaw::Linear {
+        let smooth = vehicle.with_nonlinearity(crate::model::Nonlinearity { flange: None, ..nonlinearity.clone() });
+        for mode in linear_hopf.iter().filter(|m| m.speed > vc * (1.0 + 1e-9)).take(MAX_FURTHER_HOPF_BRANCHES) {
+            let origin = format!("the Hopf point at {} ({})", sigfig::sig(mode.speed, 7), mode.name());
+            if let Ok(h) = hopf_point(&smooth, mode.speed, mode.eigenvalue.im, 0)
+                && let Some(b) = from_hopf(&h, &origin)?
+            {
+                branches.push(b);
+            }
+        }
+    }
+    // Each branch's family, from its cycle of least amplitude.
+    let integrator_options = &options.flow.integrator;
+    for b in &mut branches {
+        if let Some(p) = b.points.iter().min_by(|x, y| x.amplitude.total_cmp(&y.amplitude)) {
+            let from =
+                format!("its cycle of least amplitude, {} at {}", sigfig::sig(p.amplitude, 4), sigfig::sig(p.speed, 7));
+            b.family = fundamental_harmonic(&vehicle, &p.initial_state, p.period, p.speed, integrator_options)
+                .ok()
+                .map(|c| family_of(&linear_hopf, &c, from));
         }
     }
     // The nonlinear critical speed from the large-amplitude branch.
@@ -266,25 +311,36 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     let second = ramp_down(&vehicle, &ramp_settings(rate / 2.0))?;
     let ramps = vec![compare(first), compare(second)];
     // Cycles at the report speeds, shot from the nearest point of any branch.
+    let report_cycles: Vec<(f64, Result<(BranchPoint, usize), String>)> = spec
+        .report_speeds
+        .iter()
+        .map(|&speed| {
+            let nearest = branches
+                .iter()
+                .enumerate()
+                .flat_map(|(k, b)| b.points.iter().map(move |p| (k, p)))
+                .min_by(|a, b| (a.1.speed - speed).abs().total_cmp(&(b.1.speed - speed).abs()));
+            let result = match nearest {
+                None => Err("no branch".to_owned()),
+                Some((_, p)) if (p.speed - speed).abs() > 2.0 * step => {
+                    Err(format!("no cycle traced within {} of this speed", sigfig::sig(2.0 * step, 3)))
+                }
+                Some((k, p)) => shoot_cycle(&vehicle, &p.initial_state, p.period, speed, 0, &options)
+                    .map(|c| (BranchPoint::of(&c), k)),
+            };
+            (speed, result)
+        })
+        .collect();
+    let report_families = report_cycles
+        .iter()
+        .map(|(_, r)| {
+            let (p, k) = r.as_ref().ok()?;
+            let c = fundamental_harmonic(&vehicle, &p.initial_state, p.period, p.speed, integrator_options).ok()?;
+            Some((family_of(&linear_hopf, &c, "the cycle itself".to_owned()), *k))
+        })
+        .collect();
     let report_cycles: Vec<(f64, Result<BranchPoint, String>)> =
-        spec.report_speeds
-            .iter()
-            .map(|&speed| {
-                let nearest = branches
-                    .iter()
-                    .flat_map(|b| &b.points)
-                    .min_by(|a, b| (a.speed - speed).abs().total_cmp(&(b.speed - speed).abs()));
-                let result = match nearest {
-                    None => Err("no branch".to_owned()),
-                    Some(p) if (p.speed - speed).abs() > 2.0 * step => {
-                        Err(format!("no cycle traced within {} of this speed", sigfig::sig(2.0 * step, 3)))
-                    }
-                    Some(p) => shoot_cycle(&vehicle, &p.initial_state, p.period, speed, 0, &options)
-                        .map(|c| BranchPoint::of(&c)),
-                };
-                (speed, result)
-            })
-            .collect();
+        report_cycles.into_iter().map(|(v, r)| (v, r.map(|(p, _)| p))).collect();
     let warnings = table_warnings(&vehicle, &branches, &top_cycle, &report_cycles);
     Ok(HuntingStudy {
         warnings,
@@ -293,10 +349,12 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
         linear_frequency: omega,
         hopf,
         speed_range,
+        linear_hopf,
         branches,
         nonlinear_critical,
         ramps,
         report_cycles,
+        report_families,
         energy,
         phase_portrait,
         top_cycle,

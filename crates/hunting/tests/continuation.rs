@@ -10,7 +10,7 @@
 //!   from the large cycle at the top speed) and by the study's ramp-downs, which must decay below
 //!   it within the lag their rate causes.
 
-use hunting::branch::{Branch, BranchEnd, BranchSettings, continue_branch};
+use hunting::branch::{Branch, BranchEnd, BranchSettings, GrazedLimit, continue_branch};
 use hunting::cycles::shooting_options;
 use hunting::{
     Cycle, Flange, HopfPoint, HuntingVehicle, NonlinearVehicle, Nonlinearity, hopf_point, linear_critical_speed,
@@ -149,4 +149,64 @@ fn study_finds_the_fold_from_both_ends_and_the_ramp_downs_decay_below_it() {
         assert_eq!(r.agrees, Some(true), "{:?} vs expected {:?}", r.ramp.decay_speed, r.expected_decay_speed);
     }
     assert!(decays[0] < decays[1] && decays[1] < nc.speed, "{decays:?} vs the fold at {}", nc.speed);
+}
+
+/// The hunting wheelset with a flange at δ = 2 mm, whose supercritical branch (cycles of
+/// 0.73 mm at V_c + 0.02) grows into the flange within a few hundredths of a m/s.
+#[test]
+fn a_grazing_of_the_flange_is_located_where_shooting_gives_an_amplitude_of_delta_and_the_branch_goes_past_it() {
+    let delta = 0.002;
+    let (vc, w, h) = hopf("hunting-wheelset.toml");
+    let m = model("hunting-wheelset.toml", Some(Flange { clearance: delta, stiffness: 1.0e7 }));
+    let start = small_cycle(&m, &h, w, vc + 0.02);
+    assert!(start.amplitude < 0.5 * delta, "{}", start.amplitude);
+    let branch = continue_branch(&m, &start, true, &settings(&start, (0.5 * vc, 1.3 * vc), 200), "start").unwrap();
+    assert_eq!(branch.end, BranchEnd::SpeedRange);
+    // A symmetric cycle touches both flanges at once: +δ by its largest, −δ by its least y_w.
+    assert_eq!(branch.grazings.len(), 2, "{:?}", branch.grazings);
+    let g = &branch.grazings[0];
+    assert!(branch.grazings.iter().all(|x| x.refined && x.axle == 0 && x.limit == GrazedLimit::Flange));
+    assert!(branch.grazings.iter().all(|x| x.point.speed == g.point.speed));
+    let touched: Vec<f64> = branch.grazings.iter().map(|x| x.touches).collect();
+    assert!(touched.contains(&delta) && touched.contains(&-delta), "{touched:?}");
+    // Shooting at the located speed from its cycle: the largest |y_w| is δ. Tolerance 1e-7 δ:
+    // the shooting's and the amplitude's sampling accuracy (rtol 1e-10, a parabola through
+    // eight samples per step), not the root finder's (1e-10 of the step in arclength).
+    let options = shooting_options();
+    let at = shoot_cycle(&m, &g.point.initial_state, g.point.period, g.point.speed, 0, &options).unwrap();
+    assert!((at.amplitude / delta - 1.0).abs() < 1e-7, "{} vs δ = {delta}", at.amplitude);
+    assert!((g.point.amplitude / delta - 1.0).abs() < 1e-7, "{}", g.point.amplitude);
+    // Either side of it, shooting gives cycles inside and beyond the clearance.
+    let side = |dv: f64| shoot_cycle(&m, &g.point.initial_state, g.point.period, g.point.speed + dv, 0, &options);
+    assert!(side(-1e-4).unwrap().amplitude < delta && side(1e-4).unwrap().amplitude > delta);
+    // The branch before it stays off the flange, after it runs into it, to the top of the range.
+    let (before, after) = branch.points.split_at(g.after + 1);
+    assert!(before.iter().all(|p| p.amplitude < delta && p.speed < g.point.speed));
+    assert!(after.len() >= 5 && after.iter().all(|p| p.amplitude > delta && p.speed > g.point.speed));
+    assert!(after.last().unwrap().speed > 1.2 * vc && after.iter().all(|p| p.stable));
+}
+
+/// The wheelset's study with the flange at 2 mm: the grazing is met by the branch from the top
+/// speed (going down) and by the branch from the Hopf point (going up), and both locate the same
+/// cycle; both branches are of the one mode's family.
+#[test]
+fn study_finds_the_grazing_from_both_ends_and_labels_the_branches_by_their_mode() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/hunting-wheelset.toml");
+    let text = std::fs::read_to_string(path).unwrap().replace("flange_clearance = 0.0075", "flange_clearance = 0.002");
+    assert!(text.contains("flange_clearance = 0.002"));
+    let s = study(&HuntingVehicle::from_toml_str(&text, "hunting-wheelset.toml").unwrap()).unwrap();
+    assert_eq!(s.linear_hopf.len(), 1, "a wheelset has one hunting mode");
+    assert!((s.linear_hopf[0].speed / s.linear_critical_speed - 1.0).abs() < 1e-9);
+    assert_eq!(s.branches.len(), 2);
+    let grazing = |b: &Branch| b.grazings.iter().find(|g| g.maximum).expect("a grazing").point.clone();
+    let (down, up) = (grazing(&s.branches[0]), grazing(&s.branches[1]));
+    // Located from either side to 1e-10 of a step in arclength; the two agree far closer than
+    // the speed step (45 m/s / 40) or the amplitude's sampling (1e-7 δ).
+    assert!((down.speed - up.speed).abs() < 1e-6, "{} vs {}", down.speed, up.speed);
+    assert!((down.amplitude / 0.002 - 1.0).abs() < 1e-7 && (up.amplitude / 0.002 - 1.0).abs() < 1e-7);
+    for b in &s.branches {
+        let family = b.family.as_ref().expect("labelled");
+        assert_eq!(family.mode, Some(0), "{family:?}");
+        assert!(family.assurance > 0.99, "{family:?}");
+    }
 }

@@ -73,3 +73,43 @@ fn predicted_amplitude_follows_the_degree() {
     let r4 = h.predicted_amplitude(vc + 0.04).unwrap();
     assert!((r4 / r1 - 2.0).abs() < 1e-12);
 }
+
+/// The coach of vehicles/hunting-coach.toml has two hunting modes of nearly one frequency: every
+/// Hopf point of the equilibrium is found, not only the first, and each is a mode of its own.
+#[test]
+fn every_hopf_point_is_found_and_the_coachs_two_modes_are_distinct_families() {
+    use hunting::families::{FAMILY_ASSURANCE, linear_hopf_points, modal_assurance};
+    use numeric::SpeedDependentSystem as _;
+    let m = model("hunting-coach.toml", CreepLaw::ShenHedrickElkins, 0.3);
+    let (vc, _) = critical(&m);
+    let modes = linear_hopf_points(&m, (55.0, 100.0)).unwrap();
+    assert!(modes.len() >= 2, "{modes:?}");
+    // The first is the linear critical speed of raildyn's scan (a different search: the spectral
+    // abscissa, refined by its own root finder).
+    assert!((modes[0].speed / vc - 1.0).abs() < 1e-9, "{} vs {vc}", modes[0].speed);
+    let system = m.linear_system();
+    let unstable = |v: f64| {
+        numeric::eigenvalues(&system.state_matrix(v)).unwrap().iter().filter(|l| l.im > 0.0 && l.re > 0.0).count()
+    };
+    for (k, mode) in modes.iter().enumerate() {
+        // At each, one more mode is unstable just above than just below, and the crossing
+        // eigenvalue has no real part to the bisection's accuracy.
+        let dv = 1e-6 * mode.speed;
+        assert_eq!(unstable(mode.speed + dv), unstable(mode.speed - dv) + 1, "Hopf point {k} at {}", mode.speed);
+        assert!(mode.eigenvalue.re.abs() < 1e-9 * mode.eigenvalue.norm(), "{:?}", mode.eigenvalue);
+        let total: f64 = mode.shares.iter().map(|(_, x)| x).sum();
+        assert!((total - 1.0).abs() < 1e-12);
+    }
+    let (first, second) = (&modes[0], &modes[1]);
+    assert_eq!(unstable(0.5 * (first.speed + second.speed)), 1);
+    assert!(second.speed > first.speed && (second.frequency_hz() / first.frequency_hz() - 1.0).abs() < 0.01);
+    // Nearly one frequency, but two shapes: each bogie's own hunting.
+    // Nearly one frequency and alike shares, but two shapes: the bogies hunt in antiphase in
+    // one and in phase in the other (the car body yaws in the first, moves laterally in the second).
+    let phase = |m: &hunting::families::LinearHopf, body: &str| m.phases.iter().find(|(b, _)| b == body).unwrap().1;
+    let relative = |m| (phase(m, "front bogie frame") - phase(m, "rear bogie frame")).to_radians().cos();
+    assert!(relative(first) < -0.9 && relative(second) > 0.9, "{:?} {:?}", first.phases, second.phases);
+    let mac = modal_assurance(&first.shape, &second.shape);
+    assert!(mac < 0.5 * FAMILY_ASSURANCE, "MAC between the two modes {mac}");
+    assert!((modal_assurance(&first.shape, &first.shape) - 1.0).abs() < 1e-12);
+}

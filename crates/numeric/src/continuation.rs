@@ -30,6 +30,17 @@
 //! * Folds of cycles: a sign change of `dp/ds` (`τ_p`) between consecutive points. The fold is
 //!   located by Brent's method on `σ ↦ τ_p(z(σ))`, `z(σ)` the point corrected from `z + στ`, to
 //!   `10⁻¹⁰` of the step, and reported with its own multipliers (one of which is then 1, double).
+//! * Grazings: a sign change of `max σᵢ` or `min σᵢ` over the orbit (the range of switching
+//!   function `i`, [`Flow::switching_range`]) between consecutive points is an orbit that starts
+//!   (or stops) touching surface `i`. It is located like a fold, by Brent's method on
+//!   `σ ↦ max σᵢ (z(σ))` (or `min`), to `10⁻¹⁰` of the step, and recorded as a [`Grazing`] with
+//!   its orbit; another surface grazed at the same point (a symmetric orbit touches `σ = ±δ`
+//!   together) is recorded with it without a second search. The branch steps over a grazing like
+//!   any point: the predictor from the non-grazing side, the corrector on the far side (the flow
+//!   locates every excursion across a surface, so it is continuous through the grazing, though
+//!   not smooth: its Jacobian changes like the square root of the penetration), and the step
+//!   control halving the step until the corrector converges; the step after a grazing starts no
+//!   longer than the one that crossed it.
 //! * Stops: `p` leaves `parameter_range`, the amplitude leaves `amplitude_range`, `max_points`
 //!   reached, or the step length falls below `min_step` (the reason is recorded).
 //! * Start at a Hopf point `(x*, p_H)` with critical eigenpair `iω`, `v`: the branch leaves
@@ -178,6 +189,26 @@ pub struct BranchPoint {
     pub periodicity_residual: f64,
     /// Newton iterations of its corrector.
     pub iterations: usize,
+    /// The range of every switching function over the orbit (see [`Flow::switching_range`]).
+    pub switching_range: StateRange,
+}
+
+/// A located grazing: the orbit between branch points `after` and `after + 1` at which the
+/// maximum (`maximum`) or the minimum of switching function `surface` over the orbit is zero, so
+/// that the orbit touches that surface without crossing it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grazing {
+    /// The orbit there.
+    pub point: BranchPoint,
+    /// The index of the branch point before it.
+    pub after: usize,
+    /// The surface `σᵢ = 0` touched.
+    pub surface: usize,
+    /// Its maximum over the orbit crossed zero (`false`: its minimum).
+    pub maximum: bool,
+    /// Located by the root finder (`false`: it failed, and `point` is the branch point after the
+    /// crossing).
+    pub refined: bool,
 }
 
 /// A located fold (saddle-node) of cycles, between branch points `after` and `after + 1`.
@@ -212,8 +243,15 @@ pub struct Branch {
     pub points: Vec<BranchPoint>,
     /// The folds located between them.
     pub folds: Vec<Fold>,
+    /// The grazings located between them, in the order followed.
+    pub grazings: Vec<Grazing>,
     /// Why it ended.
     pub stop: StopReason,
+}
+
+/// `max σᵢ` (`maximum`) or `min σᵢ` of `range`.
+fn graze_value(range: &StateRange, surface: usize, maximum: bool) -> f64 {
+    if maximum { range.max[surface] } else { range.min[surface] }
 }
 
 /// A corrected point with the flow at it.
@@ -425,6 +463,7 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
             arclength,
             periodicity_residual,
             iterations: corrected.iterations,
+            switching_range: flow.switching_range.clone(),
         })
     }
 
@@ -474,6 +513,80 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         let fold_tangent = self.tangent(&corrected, tangent)?;
         Ok((corrected, fold_tangent))
     }
+
+    /// The grazing of `surface` between `from` and the point a step `h` further along `tangent`,
+    /// where the orbit's `max σ` (`maximum`) or `min σ` is `value_end`, of the other sign.
+    fn locate_grazing(
+        &self,
+        from: &Corrected,
+        tangent: &DVector<f64>,
+        h: f64,
+        (surface, maximum): (usize, bool),
+        value_end: f64,
+    ) -> Result<(Corrected, DVector<f64>)> {
+        let z = &from.z;
+        let reference = Some(&from.flow);
+        let value = |sigma: f64| -> Result<f64> {
+            let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
+            Ok(graze_value(&corrected.flow.switching_range, surface, maximum))
+        };
+        let start = graze_value(&from.flow.switching_range, surface, maximum);
+        let (sigma, _) = brent(value, (0.0, start), (h, value_end), None, |_| 1e-10 * h, 100)?;
+        let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
+        let grazing_tangent = self.tangent(&corrected, tangent)?;
+        Ok((corrected, grazing_tangent))
+    }
+
+    /// The grazings between `from` and `to` (a step `h` along `tangent`), each located.
+    fn grazings_between(
+        &self,
+        from: &Corrected,
+        to: &Corrected,
+        to_point: &BranchPoint,
+        tangent: &DVector<f64>,
+        h: f64,
+        (after, arclength): (usize, f64),
+    ) -> Result<Vec<Grazing>> {
+        let (before, beyond) = (&from.flow.switching_range, &to.flow.switching_range);
+        let crossing: Vec<(usize, bool)> = (0..before.min.len())
+            .flat_map(|i| [(i, true), (i, false)])
+            .filter(|&(i, maximum)| graze_value(before, i, maximum) * graze_value(beyond, i, maximum) < 0.0)
+            .collect();
+        let mut out: Vec<Grazing> = Vec::new();
+        for &(surface, maximum) in &crossing {
+            if out.iter().any(|g| g.surface == surface && g.maximum == maximum) {
+                continue;
+            }
+            let end = graze_value(beyond, surface, maximum);
+            let (point, refined) = match self.locate_grazing(from, tangent, h, (surface, maximum), end) {
+                Ok((at, grazing_tangent)) => {
+                    let offset = &at.z - &from.z;
+                    (self.point(&at, &grazing_tangent, arclength + self.inner(&offset, &offset).sqrt())?, true)
+                }
+                Err(_) => (to_point.clone(), false),
+            };
+            // The other surfaces grazed at the same point (to within the root finder's accuracy
+            // relative to their change over the step) come with it.
+            let together: Vec<(usize, bool)> = crossing
+                .iter()
+                .copied()
+                .filter(|&(i, m)| {
+                    let change = graze_value(before, i, m).abs() + graze_value(beyond, i, m).abs();
+                    (i, m) != (surface, maximum)
+                        && refined
+                        && graze_value(&point.switching_range, i, m).abs() <= 1e-6 * change
+                })
+                .collect();
+            out.push(Grazing { point: point.clone(), after, surface, maximum, refined });
+            for (i, m) in together {
+                if !out.iter().any(|g| g.surface == i && g.maximum == m) {
+                    out.push(Grazing { point: point.clone(), after, surface: i, maximum: m, refined });
+                }
+            }
+        }
+        out.sort_by(|a, b| a.point.arclength.total_cmp(&b.point.arclength));
+        Ok(out)
+    }
 }
 
 /// Follows a branch of periodic orbits in `p` (see the module documentation).
@@ -510,6 +623,7 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
 
     let mut points = Vec::new();
     let mut folds = Vec::new();
+    let mut grazings = Vec::new();
     let (mut current, mut tangent, mut h);
     match start {
         BranchStart::Hopf { equilibrium, parameter, frequency, eigenvector } => {
@@ -628,14 +742,20 @@ pub fn continue_periodic_orbits<F: VectorField + ?Sized>(
             };
             folds.push(fold);
         }
+        let grazed =
+            continuer.grazings_between(&current, &corrected, &point, &tangent, h, (points.len() - 1, arclength))?;
+        let crossed_grazing = !grazed.is_empty();
+        grazings.extend(grazed);
         arclength += step_arclength;
         let iterations = corrected.effort.max(1.0);
         points.push(point);
         current = corrected;
         tangent = new_tangent;
-        h = (h * (options.target_iterations as f64 / iterations).clamp(0.5, 2.0)).min(options.max_step);
+        let grown = h * (options.target_iterations as f64 / iterations).clamp(0.5, 2.0);
+        // Past a grazing the branch's curvature is singular: no longer step than the one that crossed.
+        h = if crossed_grazing { grown.min(h) } else { grown }.min(options.max_step);
     };
-    Ok(Branch { points, folds, stop })
+    Ok(Branch { points, folds, grazings, stop })
 }
 
 fn validate(options: &ContinuationOptions, n: usize) -> Result<()> {

@@ -19,8 +19,17 @@
 //! and no step ever integrates across a kink of `f_x`; the next step starts there. Since `f` is
 //! continuous across the surfaces (the contract of [`VectorField`]) the saltation matrix is the
 //! identity and `Φ`, `ξ` carry on unchanged. Of several crossings in one step the earliest is
-//! taken. Assumed: the trajectory crosses transversally; a tangency that enters and leaves a
-//! surface inside one step (no sign change at its ends) goes unseen — `max_step` bounds that.
+//! taken. A trajectory that enters and leaves a surface inside one step (no sign change at its
+//! ends: a near-grazing excursion) is caught too: where the rate `dσᵢ/dθ` along the continuous
+//! extension changes sign between the step's ends, its zero `θ*` (Brent) is the interior
+//! extremum of `σᵢ`, and if `σᵢ(x̃(θ*))` lies on the far side the crossing is located on
+//! `[0, θ*]`. Without this the flow would jump (by the excursion's whole effect) as a step end
+//! happens to fall inside it or not, and a Newton iteration on it could not converge near a
+//! grazing orbit. The rate is the central difference of `σ` along the extension's tangent
+//! (exact for a linear `σ`). The same extrema give every surface's range `[min σᵢ, max σᵢ]`
+//! over the trajectory ([`Flow::switching_range`]), from which a grazing (`max σᵢ` or `min σᵢ`
+//! crossing zero along a family of orbits) is detected. Assumed: at most one interior extremum
+//! of each `σᵢ` per step (as for the components' extrema).
 
 use std::ops::{ControlFlow, Range};
 
@@ -113,6 +122,9 @@ pub struct Flow {
     pub derivative: DVector<f64>,
     /// The range of `x(t)` over `[0, T]`.
     pub range: StateRange,
+    /// The range of every switching function `σᵢ(x(t))` over `[0, T]`, interior extrema included
+    /// (component `i` is surface `i`; empty for a smooth field).
+    pub switching_range: StateRange,
     /// Every crossing of a switching surface, in time order.
     pub events: Vec<SwitchingEvent>,
     /// The trajectory, if [`FlowOptions::record_trajectory`] was set.
@@ -204,6 +216,8 @@ pub struct Simulation {
     pub stopped_early: bool,
     /// Every crossing of a switching surface.
     pub events: Vec<SwitchingEvent>,
+    /// The range of every switching function over the run (as [`Flow::switching_range`]).
+    pub switching_range: StateRange,
     /// Steps and evaluations.
     pub statistics: IntegrationStatistics,
 }
@@ -298,6 +312,7 @@ pub fn flow<F: VectorField + ?Sized>(
         parameter_sensitivity: DVector::from_column_slice(&y[n + n * n..]),
         derivative,
         range,
+        switching_range: outcome.switching_range,
         events: outcome.events,
         trajectory,
         statistics: outcome.statistics,
@@ -346,6 +361,7 @@ where
         state: DVector::from_vec(y),
         stopped_early: outcome.stopped_early,
         events: outcome.events,
+        switching_range: outcome.switching_range,
         statistics: outcome.statistics,
     })
 }
@@ -370,7 +386,99 @@ struct Outcome {
     time: f64,
     stopped_early: bool,
     events: Vec<SwitchingEvent>,
+    switching_range: StateRange,
     statistics: IntegrationStatistics,
+}
+
+/// An excursion across a surface inside a step is located when it goes deeper than this
+/// fraction of `|σᵢ|` at the step's ends; a shallower one (a tangency to rounding) is not, its
+/// effect on the flow being of that order times the field's jump in slope.
+const EXCURSION_DEPTH: f64 = 1e-9;
+
+/// Brent's tolerance on the fraction θ of a step at which a switching function is extremal.
+const EXTREMUM_TOLERANCE: f64 = 1e-12;
+
+/// The fraction of θ by which the rate `dσ/dθ` is differenced along the extension's tangent.
+const RATE_INCREMENT: f64 = 1e-6;
+
+/// Scratch space of [`switching_extrema`].
+struct SwitchingScratch {
+    point: Vec<f64>,
+    tangent: Vec<f64>,
+    probe: Vec<f64>,
+    plus: Vec<f64>,
+    minus: Vec<f64>,
+}
+
+impl SwitchingScratch {
+    fn new(n: usize, surfaces: usize) -> Self {
+        Self {
+            point: vec![0.0; n],
+            tangent: vec![0.0; n],
+            probe: vec![0.0; n],
+            plus: vec![0.0; surfaces],
+            minus: vec![0.0; surfaces],
+        }
+    }
+
+    /// `dσᵢ/dθ` of every surface at `θ` of the step `(y, h)` into `rates`, and `x̃(θ)` into `point`.
+    fn rates<F: VectorField + ?Sized>(
+        &mut self,
+        field: &F,
+        core: &Dopri5Core,
+        y: &[f64],
+        h: f64,
+        theta: f64,
+        rates: &mut [f64],
+    ) {
+        let n = self.point.len();
+        core.dense(y, h, theta, 0..n, &mut self.point);
+        for i in 0..n {
+            self.tangent[i] = core.dense_derivative(y, h, theta, i);
+        }
+        for (sign, out) in [(1.0, &mut self.plus), (-1.0, &mut self.minus)] {
+            for i in 0..n {
+                self.probe[i] = self.point[i] + sign * RATE_INCREMENT * self.tangent[i];
+            }
+            field.switching(&self.probe, out);
+        }
+        for (k, rate) in rates.iter_mut().enumerate() {
+            *rate = (self.plus[k] - self.minus[k]) / (2.0 * RATE_INCREMENT);
+        }
+    }
+}
+
+/// The interior extremum `(θ*, σᵢ(x̃(θ*)))` of every switching function on the step `(y, h)`
+/// whose rate changes sign between the step's ends, else `None` (see the module documentation).
+fn switching_extrema<F: VectorField + ?Sized>(
+    field: &F,
+    core: &Dopri5Core,
+    y: &[f64],
+    h: f64,
+    scratch: &mut SwitchingScratch,
+) -> Result<Vec<Option<(f64, f64)>>> {
+    let surfaces = scratch.plus.len();
+    let (mut start, mut end) = (vec![0.0; surfaces], vec![0.0; surfaces]);
+    scratch.rates(field, core, y, h, 0.0, &mut start);
+    scratch.rates(field, core, y, h, 1.0, &mut end);
+    let mut extrema = vec![None; surfaces];
+    let mut rates = vec![0.0; surfaces];
+    let mut values = vec![0.0; surfaces];
+    for i in 0..surfaces {
+        if !(start[i] * end[i] < 0.0) {
+            continue;
+        }
+        let rate = |theta: f64| -> Result<f64> {
+            scratch.rates(field, core, y, h, theta, &mut rates);
+            Ok(rates[i])
+        };
+        let (theta, _) = brent(rate, (0.0, start[i]), (1.0, end[i]), None, |_| EXTREMUM_TOLERANCE, 100)?;
+        core.dense(y, h, theta, 0..scratch.point.len(), &mut scratch.point);
+        field.switching(&scratch.point, &mut values);
+        ensure_finite(values.iter(), "switching function σ(x)")?;
+        extrema[i] = Some((theta, values[i]));
+    }
+    Ok(extrema)
 }
 
 /// Brent's tolerance on the fraction θ of a step at which a surface is crossed.
@@ -413,13 +521,15 @@ impl Problem<'_> {
         ensure_finite(sigma.iter(), "switching function σ(x)")?;
         let mut side: Vec<f64> = sigma.iter().map(|&s| side_of(s)).collect();
 
+        let mut switching_range = StateRange::new(&sigma);
+        let mut scratch = SwitchingScratch::new(n, surfaces);
         let mut events = Vec::new();
         let mut statistics = IntegrationStatistics::default();
         let mut last_rejected = false;
         for _ in 0..options.max_steps {
             if t >= t_end {
                 statistics.evaluations = core.evaluations;
-                return Ok(Outcome { time: t, stopped_early: false, events, statistics });
+                return Ok(Outcome { time: t, stopped_early: false, events, switching_range, statistics });
             }
             let final_step = t + 1.01 * h >= t_end;
             if final_step {
@@ -446,15 +556,27 @@ impl Problem<'_> {
             if surfaces > 0 {
                 field.switching(&core.y_new[..n], &mut sigma_end);
                 ensure_finite(sigma_end.iter(), "switching function σ(x)")?;
+                let mut extrema = switching_extrema(field, &core, y, h, &mut scratch)?;
                 let mut earliest: Option<(f64, usize)> = None;
                 for i in 0..surfaces {
                     if side[i] == 0.0 {
                         side[i] = side_of(sigma_end[i]);
                         continue;
                     }
-                    if sigma_end[i] * side[i] >= 0.0 {
-                        continue;
-                    }
+                    // Crossed at the end, or across and back inside the step (an excursion).
+                    let far = if sigma_end[i] * side[i] < 0.0 {
+                        (1.0, sigma_end[i])
+                    } else {
+                        // Only from a start strictly on this side, and deeper than the noise of
+                        // the step's values (else a grazing tangency would be re-entered forever).
+                        let depth = EXCURSION_DEPTH * (sigma[i].abs() + sigma_end[i].abs());
+                        match extrema[i] {
+                            Some((theta, value)) if sigma[i] * side[i] > 0.0 && -value * side[i] > depth => {
+                                (theta, value)
+                            }
+                            _ => continue,
+                        }
+                    };
                     // At the start the trajectory is on `side[i]`, if only by rounding just after
                     // landing on this surface.
                     let start = if sigma[i] * side[i] > 0.0 { sigma[i] } else { side[i] * f64::MIN_POSITIVE };
@@ -463,8 +585,7 @@ impl Problem<'_> {
                         field.switching(&dense, &mut probe);
                         Ok(probe[i])
                     };
-                    let (theta, _) =
-                        brent(crossing, (0.0, start), (1.0, sigma_end[i]), None, |_| EVENT_TOLERANCE, 200)?;
+                    let (theta, _) = brent(crossing, (0.0, start), far, None, |_| EVENT_TOLERANCE, 200)?;
                     if earliest.is_none_or(|(first, _)| theta < first) {
                         earliest = Some((theta, i));
                     }
@@ -482,8 +603,15 @@ impl Problem<'_> {
                     core.attempt(rhs, t, y, step, t_new)?;
                     events.push(SwitchingEvent { time: t_new, surface: i });
                     event = Some(i);
+                    extrema = switching_extrema(field, &core, y, step, &mut scratch)?;
                 }
                 field.switching(&core.y_new[..n], &mut sigma);
+                for i in 0..surfaces {
+                    switching_range.include(i, sigma[i]);
+                    if let Some((_, value)) = extrema[i] {
+                        switching_range.include(i, value);
+                    }
+                }
             }
             statistics.steps += 1;
             let flow = {
@@ -494,13 +622,13 @@ impl Problem<'_> {
             t = t_new;
             if flow.is_break() {
                 statistics.evaluations = core.evaluations;
-                return Ok(Outcome { time: t, stopped_early: t < t_end, events, statistics });
+                return Ok(Outcome { time: t, stopped_early: t < t_end, events, switching_range, statistics });
             }
             h = (h * factor).min(self.max_step);
         }
         if t >= t_end {
             statistics.evaluations = core.evaluations;
-            return Ok(Outcome { time: t, stopped_early: false, events, statistics });
+            return Ok(Outcome { time: t, stopped_early: false, events, switching_range, statistics });
         }
         Err(NumericError::IntegrationFailed { time: t, reason: "step budget (max_steps) exhausted" })
     }
@@ -611,5 +739,66 @@ mod tests {
         }
         // A dense matrix is refused (the dense product is used for it).
         assert!(!sparse.load(&DMatrix::from_element(n, n, 1.0)));
+    }
+
+    /// `x' = v`, `v' = −x` with a switching surface `x = c` across which nothing changes.
+    struct MarkedOscillator {
+        clearance: f64,
+    }
+
+    impl VectorField for MarkedOscillator {
+        fn dimension(&self) -> usize {
+            2
+        }
+        fn evaluate(&self, x: &[f64], _p: f64, out: &mut [f64]) {
+            out[0] = x[1];
+            out[1] = -x[0];
+        }
+        fn jacobian(&self, _x: &[f64], _p: f64, out: &mut DMatrix<f64>) {
+            out.fill(0.0);
+            out[(0, 1)] = 1.0;
+            out[(1, 0)] = -1.0;
+        }
+        fn parameter_derivative(&self, _x: &[f64], _p: f64, out: &mut [f64]) {
+            out.fill(0.0);
+        }
+        fn switching_count(&self) -> usize {
+            1
+        }
+        fn switching(&self, x: &[f64], out: &mut [f64]) {
+            out[0] = x[0] - self.clearance;
+        }
+    }
+
+    /// `x = A sin t` with `A = c(1 + 10⁻⁶)`: beyond `c` for only `2√(2·10⁻⁶) ≈ 2.8·10⁻³` of a
+    /// radian, far less than a step at these tolerances, so both ends of the step see `x < c`.
+    /// The excursion is still located, at the closed-form times `asin(c/A)` and `π − asin(c/A)`,
+    /// and the surface's range over the orbit holds its depth `A − c`.
+    #[test]
+    fn an_excursion_inside_one_step_is_located_at_the_closed_form_crossings() {
+        let c = 0.5;
+        let a = c * (1.0 + 1e-6);
+        let field = MarkedOscillator { clearance: c };
+        let options = FlowOptions { record_trajectory: true, ..FlowOptions::default() };
+        let run = flow(&field, &[0.0, a], 0.0, std::f64::consts::PI, &options).expect("integrates");
+        let steps =
+            run.trajectory.as_ref().expect("recorded").times.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        let inside = 2.0 * (c / a).acos();
+        assert!(steps > 4.0 * inside, "the test needs steps ({steps}) much longer than the excursion ({inside})");
+        let times: Vec<f64> = run.events.iter().map(|e| e.time).collect();
+        let entry = (c / a).asin();
+        assert_eq!(times.len(), 2, "{times:?}");
+        // The state is good to rtol·A = 5·10⁻¹¹, the crossing times to that over the crossing
+        // speed |x'| = A cos(entry) ≈ 7·10⁻⁴: 7·10⁻⁸.
+        let (state_error, crossing_speed) = (1e-10 * a, a * entry.cos());
+        let time_error = state_error / crossing_speed;
+        assert!((times[0] - entry).abs() < time_error, "{times:?}");
+        assert!((times[1] - (std::f64::consts::PI - entry)).abs() < time_error, "{times:?}");
+        assert!((run.switching_range.max[0] - (a - c)).abs() < state_error, "{}", run.switching_range.max[0]);
+        assert!((run.switching_range.min[0] + c).abs() < 1e-9);
+        // A tangency shallower than the noise of the step's values is not an excursion.
+        let touching = flow(&field, &[0.0, c * (1.0 + 1e-13)], 0.0, std::f64::consts::PI, &FlowOptions::default())
+            .expect("integrates");
+        assert!(touching.events.is_empty(), "{:?}", touching.events);
     }
 }

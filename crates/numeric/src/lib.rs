@@ -88,7 +88,7 @@ mod tracking;
 mod vector_field;
 
 pub use continuation::{
-    Amplitude, Branch, BranchPoint, BranchStart, ContinuationOptions, ContinuationScales, Fold, StopReason,
+    Amplitude, Branch, BranchPoint, BranchStart, ContinuationOptions, ContinuationScales, Fold, Grazing, StopReason,
     continue_periodic_orbits,
 };
 pub use critical::{

@@ -133,3 +133,54 @@ fn bad_continuation_requests_are_typed_errors() {
         Err(NumericError::InvalidArgument { .. })
     ));
 }
+
+/// The supercritical normal form with a switching surface `x₁ = c` across which nothing changes:
+/// its cycles, circles of radius √p, touch the surface at `p = c²`.
+struct Marked {
+    clearance: f64,
+}
+
+impl numeric::VectorField for Marked {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn evaluate(&self, x: &[f64], p: f64, out: &mut [f64]) {
+        SUPERCRITICAL.evaluate(x, p, out);
+    }
+    fn jacobian(&self, x: &[f64], p: f64, out: &mut numeric::DMatrix<f64>) {
+        SUPERCRITICAL.jacobian(x, p, out);
+    }
+    fn parameter_derivative(&self, x: &[f64], p: f64, out: &mut [f64]) {
+        SUPERCRITICAL.parameter_derivative(x, p, out);
+    }
+    fn switching_count(&self) -> usize {
+        1
+    }
+    fn switching(&self, x: &[f64], out: &mut [f64]) {
+        out[0] = x[0] - self.clearance;
+    }
+}
+
+#[test]
+fn a_grazing_is_located_at_the_closed_form_and_the_branch_steps_over_it() {
+    let c = 0.5;
+    let options =
+        ContinuationOptions { parameter_range: (-1.0, 1.0), max_step: 0.05, ..ContinuationOptions::default() };
+    let branch = continue_periodic_orbits(&Marked { clearance: c }, &hopf(), &options).unwrap();
+    assert_eq!(branch.stop, StopReason::ParameterRange);
+    assert_eq!(branch.grazings.len(), 1, "{:?}", branch.grazings);
+    let g = &branch.grazings[0];
+    assert!(g.refined && g.maximum && g.surface == 0);
+    // The circle of radius c: p = c² (stated tolerance 1e-8, as the amplitudes above).
+    assert!((g.point.parameter - c * c).abs() < 1e-8, "grazing at p = {}", g.point.parameter);
+    assert!(g.point.switching_range.max[0].abs() < 1e-9);
+    assert!((g.point.amplitude - c).abs() < 1e-8);
+    let (before, after) = (&branch.points[g.after], &branch.points[g.after + 1]);
+    assert!(before.parameter < c * c && c * c < after.parameter);
+    // Every point's largest σ is √p − c, on both sides of the grazing.
+    for point in &branch.points {
+        let expected = point.parameter.sqrt() - c;
+        assert!((point.switching_range.max[0] - expected).abs() < 1e-8, "p = {}", point.parameter);
+    }
+    assert!(branch.points.last().unwrap().parameter > 0.9);
+}
