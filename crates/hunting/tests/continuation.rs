@@ -152,16 +152,25 @@ fn study_finds_the_fold_from_both_ends_and_the_ramp_downs_decay_below_it() {
 }
 
 /// The hunting wheelset with a flange at δ = 2 mm, whose supercritical branch (cycles of
-/// 0.73 mm at V_c + 0.02) grows into the flange within a few hundredths of a m/s.
+/// 0.73 mm at V_c + 0.02) grows into the flange within a few hundredths of a m/s. With the stiffer
+/// flange the branch has a corner at the grazing sharper than the continuation's turning test
+/// allows at any step (it stopped there, as the coach's branches did, before a step across a
+/// grazing was exempted from it).
 #[test]
 fn a_grazing_of_the_flange_is_located_where_shooting_gives_an_amplitude_of_delta_and_the_branch_goes_past_it() {
+    for stiffness in [1.0e7, 1.0e8] {
+        grazing_of_the_wheelset_flange(stiffness);
+    }
+}
+
+fn grazing_of_the_wheelset_flange(stiffness: f64) {
     let delta = 0.002;
     let (vc, w, h) = hopf("hunting-wheelset.toml");
-    let m = model("hunting-wheelset.toml", Some(Flange { clearance: delta, stiffness: 1.0e7 }));
+    let m = model("hunting-wheelset.toml", Some(Flange { clearance: delta, stiffness }));
     let start = small_cycle(&m, &h, w, vc + 0.02);
     assert!(start.amplitude < 0.5 * delta, "{}", start.amplitude);
     let branch = continue_branch(&m, &start, true, &settings(&start, (0.5 * vc, 1.3 * vc), 200), "start").unwrap();
-    assert_eq!(branch.end, BranchEnd::SpeedRange);
+    assert_eq!(branch.end, BranchEnd::SpeedRange, "k_f = {stiffness}");
     // A symmetric cycle touches both flanges at once: +δ by its largest, −δ by its least y_w.
     assert_eq!(branch.grazings.len(), 2, "{:?}", branch.grazings);
     let g = &branch.grazings[0];

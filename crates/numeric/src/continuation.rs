@@ -38,9 +38,10 @@
 //!   together) is recorded with it without a second search. The branch steps over a grazing like
 //!   any point: the predictor from the non-grazing side, the corrector on the far side (the flow
 //!   locates every excursion across a surface, so it is continuous through the grazing, though
-//!   not smooth: its Jacobian changes like the square root of the penetration), and the step
-//!   control halving the step until the corrector converges; the step after a grazing starts no
-//!   longer than the one that crossed it.
+//!   not smooth: its Jacobian changes like the square root of the penetration, and the branch
+//!   has a corner there), and the step control halving the step until the corrector converges;
+//!   a step across a grazing is exempt from the turning test (the corner's turn does not shrink
+//!   with the step), and the step after it starts no longer than the one that crossed it.
 //! * Stops: `p` leaves `parameter_range`, the amplitude leaves `amplitude_range`, `max_points`
 //!   reached, or the step length falls below `min_step` (the reason is recorded).
 //! * Start at a Hopf point `(x*, p_H)` with critical eigenpair `iω`, `v`: the branch leaves
@@ -247,6 +248,12 @@ pub struct Branch {
     pub grazings: Vec<Grazing>,
     /// Why it ended.
     pub stop: StopReason,
+}
+
+/// Whether `max σᵢ` or `min σᵢ` of some surface has another sign in `after` than in `before`.
+fn crosses_grazing(before: &StateRange, after: &StateRange) -> bool {
+    (0..before.min.len().min(after.min.len()))
+        .any(|i| before.max[i] * after.max[i] < 0.0 || before.min[i] * after.min[i] < 0.0)
 }
 
 /// `max σᵢ` (`maximum`) or `min σᵢ` of `range`.
@@ -485,7 +492,11 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
             });
         }
         let new_tangent = self.tangent(&corrected, tangent)?;
-        if self.inner(&new_tangent, tangent) < 0.9 {
+        // Across a grazing the branch has a corner (the flow's Jacobian changes like the square
+        // root of the penetration): the turn there is the branch's, not a step too long.
+        let across_grazing =
+            reference.is_some_and(|r| crosses_grazing(&r.switching_range, &corrected.flow.switching_range));
+        if !across_grazing && self.inner(&new_tangent, tangent) < 0.9 {
             return Err(NumericError::ContinuationFailed {
                 parameter: corrected.z[self.n + 1],
                 reason: "the branch turns too sharply for the step",
