@@ -37,6 +37,28 @@ fn example_wheelset_gives_json_report_and_figures() {
     assert!((nl / vc - 1.0).abs() < 1e-9, "{nl} vs {vc}");
     let branches = j["branches"].as_array().unwrap();
     assert!(!branches.is_empty());
+    // One hunting mode, whose Hopf point is V_c; every branch is of its family.
+    let hopf_points = j["linear_hopf_points"].as_array().unwrap();
+    assert_eq!(hopf_points.len(), 1, "{hopf_points:?}");
+    assert!((hopf_points[0]["speed"].as_f64().unwrap() / vc - 1.0).abs() < 1e-9);
+    let shares: f64 =
+        hopf_points[0]["body_shares"].as_array().unwrap().iter().map(|b| b["share"].as_f64().unwrap()).sum();
+    assert!((shares - 1.0).abs() < 1e-12);
+    for branch in branches {
+        assert_eq!(branch["family"]["mode"], 0, "{}", branch["family"]);
+        assert!(branch["family"]["modal_assurance"].as_f64().unwrap() >= 0.9);
+        // A grazing lies between the two points it is recorded after, whose amplitudes are on
+        // either side of the clearance δ = 7.5 mm, and its own amplitude is δ.
+        let points = branch["points"].as_array().unwrap();
+        for g in branch["grazings"].as_array().unwrap() {
+            let k = g["after_point"].as_u64().unwrap() as usize;
+            let (a, b) = (points[k]["amplitude"].as_f64().unwrap(), points[k + 1]["amplitude"].as_f64().unwrap());
+            assert!((a - 0.0075) * (b - 0.0075) < 0.0, "{a} and {b} around the grazing {g}");
+            assert!((g["amplitude"].as_f64().unwrap() / 0.0075 - 1.0).abs() < 1e-6, "{g}");
+            assert_eq!(g["limit"], "flange");
+            assert_eq!(g["touches"].as_f64().unwrap().abs(), 0.0075);
+        }
+    }
     for branch in branches {
         for p in branch["points"].as_array().unwrap() {
             let speed = p["speed"].as_f64().unwrap();
@@ -54,6 +76,7 @@ fn example_wheelset_gives_json_report_and_figures() {
     assert!(j["energy_balance"]["relative_imbalance"].as_f64().unwrap() < 1e-6);
     let report = std::fs::read_to_string(out.join("report.md")).expect("report");
     assert!(report.contains("| Hopf bifurcation | supercritical |"), "{report}");
+    assert!(report.contains("Branch 1, from ") && report.contains("; family: the "), "{report}");
     assert_eq!(j["wheel_rail_geometry"]["kind"], "linear");
     // The linear geometry has no table to leave: the list is there, and empty.
     assert_eq!(j["warnings"], serde_json::json!([]));
