@@ -215,7 +215,7 @@ fn surface_meaning(vehicle: &NonlinearVehicle, surface: usize) -> Option<(usize,
     }
     let (limit, value) = *limits.get(surface / (2 * axles))?;
     let within = surface % (2 * axles);
-    let sign = if within % 2 == 0 { 1.0 } else { -1.0 };
+    let sign = if within.is_multiple_of(2) { 1.0 } else { -1.0 };
     Some((within / 2, limit, sign * value))
 }
 

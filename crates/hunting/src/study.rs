@@ -42,6 +42,9 @@ use crate::model::{NonlinearVehicle, linear_critical_speed};
 use crate::ramp::{RampDown, RampSettings, ramp_down};
 use numeric::Dopri5Options;
 
+/// A report cycle and the index of the branch it was shot from, or why there is none.
+type ShotCycle = Result<(BranchPoint, usize), String>;
+
 /// Default ramp rate as a fraction of `V_c` per second.
 pub const DEFAULT_RAMP_FRACTION: f64 = 0.01;
 
@@ -311,7 +314,7 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     let second = ramp_down(&vehicle, &ramp_settings(rate / 2.0))?;
     let ramps = vec![compare(first), compare(second)];
     // Cycles at the report speeds, shot from the nearest point of any branch.
-    let report_cycles: Vec<(f64, Result<(BranchPoint, usize), String>)> = spec
+    let report_cycles: Vec<(f64, ShotCycle)> = spec
         .report_speeds
         .iter()
         .map(|&speed| {

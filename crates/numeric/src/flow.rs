@@ -465,7 +465,8 @@ fn switching_extrema<F: VectorField + ?Sized>(
     let mut rates = vec![0.0; surfaces];
     let mut values = vec![0.0; surfaces];
     for i in 0..surfaces {
-        if !(start[i] * end[i] < 0.0) {
+        // (A NaN product is no sign change either.)
+        if start[i] * end[i] >= 0.0 || (start[i] * end[i]).is_nan() {
             continue;
         }
         let rate = |theta: f64| -> Result<f64> {
