@@ -401,13 +401,17 @@ const EXTREMUM_TOLERANCE: f64 = 1e-12;
 /// The fraction of θ by which the rate `dσ/dθ` is differenced along the extension's tangent.
 const RATE_INCREMENT: f64 = 1e-6;
 
-/// Scratch space of [`switching_extrema`].
+/// Scratch space of [`switching_extrema`] (allocated once per integration).
 struct SwitchingScratch {
     point: Vec<f64>,
     tangent: Vec<f64>,
     probe: Vec<f64>,
     plus: Vec<f64>,
     minus: Vec<f64>,
+    start: Vec<f64>,
+    end: Vec<f64>,
+    rates: Vec<f64>,
+    values: Vec<f64>,
 }
 
 impl SwitchingScratch {
@@ -418,6 +422,10 @@ impl SwitchingScratch {
             probe: vec![0.0; n],
             plus: vec![0.0; surfaces],
             minus: vec![0.0; surfaces],
+            start: vec![0.0; surfaces],
+            end: vec![0.0; surfaces],
+            rates: vec![0.0; surfaces],
+            values: vec![0.0; surfaces],
         }
     }
 
@@ -449,22 +457,24 @@ impl SwitchingScratch {
 }
 
 /// The interior extremum `(θ*, σᵢ(x̃(θ*)))` of every switching function on the step `(y, h)`
-/// whose rate changes sign between the step's ends, else `None` (see the module documentation).
+/// whose rate changes sign between the step's ends, else `None`, into `extrema` (see the module
+/// documentation).
 fn switching_extrema<F: VectorField + ?Sized>(
     field: &F,
     core: &Dopri5Core,
     y: &[f64],
     h: f64,
     scratch: &mut SwitchingScratch,
-) -> Result<Vec<Option<(f64, f64)>>> {
-    let surfaces = scratch.plus.len();
-    let (mut start, mut end) = (vec![0.0; surfaces], vec![0.0; surfaces]);
+    extrema: &mut [Option<(f64, f64)>],
+) -> Result<()> {
+    let mut start = std::mem::take(&mut scratch.start);
+    let mut end = std::mem::take(&mut scratch.end);
+    let mut rates = std::mem::take(&mut scratch.rates);
     scratch.rates(field, core, y, h, 0.0, &mut start);
     scratch.rates(field, core, y, h, 1.0, &mut end);
-    let mut extrema = vec![None; surfaces];
-    let mut rates = vec![0.0; surfaces];
-    let mut values = vec![0.0; surfaces];
-    for i in 0..surfaces {
+    let mut outcome = Ok(());
+    for (i, extremum) in extrema.iter_mut().enumerate() {
+        *extremum = None;
         // (A NaN product is no sign change either.)
         if start[i] * end[i] >= 0.0 || (start[i] * end[i]).is_nan() {
             continue;
@@ -473,13 +483,23 @@ fn switching_extrema<F: VectorField + ?Sized>(
             scratch.rates(field, core, y, h, theta, &mut rates);
             Ok(rates[i])
         };
-        let (theta, _) = brent(rate, (0.0, start[i]), (1.0, end[i]), None, |_| EXTREMUM_TOLERANCE, 100)?;
+        let theta = match brent(rate, (0.0, start[i]), (1.0, end[i]), None, |_| EXTREMUM_TOLERANCE, 100) {
+            Ok((theta, _)) => theta,
+            Err(e) => {
+                outcome = Err(e);
+                break;
+            }
+        };
         core.dense(y, h, theta, 0..scratch.point.len(), &mut scratch.point);
-        field.switching(&scratch.point, &mut values);
-        ensure_finite(values.iter(), "switching function σ(x)")?;
-        extrema[i] = Some((theta, values[i]));
+        field.switching(&scratch.point, &mut scratch.values);
+        if let Err(e) = ensure_finite(scratch.values.iter(), "switching function σ(x)") {
+            outcome = Err(e);
+            break;
+        }
+        *extremum = Some((theta, scratch.values[i]));
     }
-    Ok(extrema)
+    (scratch.start, scratch.end, scratch.rates) = (start, end, rates);
+    outcome
 }
 
 /// Brent's tolerance on the fraction θ of a step at which a surface is crossed.
@@ -524,6 +544,7 @@ impl Problem<'_> {
 
         let mut switching_range = StateRange::new(&sigma);
         let mut scratch = SwitchingScratch::new(n, surfaces);
+        let mut extrema = vec![None; surfaces];
         let mut events = Vec::new();
         let mut statistics = IntegrationStatistics::default();
         let mut last_rejected = false;
@@ -557,7 +578,7 @@ impl Problem<'_> {
             if surfaces > 0 {
                 field.switching(&core.y_new[..n], &mut sigma_end);
                 ensure_finite(sigma_end.iter(), "switching function σ(x)")?;
-                let mut extrema = switching_extrema(field, &core, y, h, &mut scratch)?;
+                switching_extrema(field, &core, y, h, &mut scratch, &mut extrema)?;
                 let mut earliest: Option<(f64, usize)> = None;
                 for i in 0..surfaces {
                     if side[i] == 0.0 {
@@ -604,7 +625,7 @@ impl Problem<'_> {
                     core.attempt(rhs, t, y, step, t_new)?;
                     events.push(SwitchingEvent { time: t_new, surface: i });
                     event = Some(i);
-                    extrema = switching_extrema(field, &core, y, step, &mut scratch)?;
+                    switching_extrema(field, &core, y, step, &mut scratch, &mut extrema)?;
                 }
                 field.switching(&core.y_new[..n], &mut sigma);
                 for i in 0..surfaces {
