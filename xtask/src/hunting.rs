@@ -12,7 +12,7 @@ use crate::output;
 use charts::render_svg;
 use hunting::branch::{BranchPoint, Fold, Grazing};
 use hunting::families::{Family, LinearHopf};
-use hunting::study::{HuntingStudy, RampComparison};
+use hunting::study::{HuntingStudy, RampComparison, ReportFamily};
 use hunting::{HuntingVehicle, WheelRailGeometry, study};
 use sigfig::sig;
 use std::fmt::Write as _;
@@ -137,6 +137,24 @@ fn family_words(f: Option<&Family>, modes: &[LinearHopf]) -> String {
     }
 }
 
+/// A report cycle's family in words: by the branch it was shot from, and what its own shape says.
+fn report_family_words(f: Option<&ReportFamily>, modes: &[LinearHopf]) -> String {
+    let Some(f) = f else { return "—".to_owned() };
+    let by_branch = if f.on_branch {
+        family_words(f.family.as_ref(), modes)
+    } else {
+        format!("unknown (shot from branch {}, it converged to a cycle of the other stability)", f.branch + 1)
+    };
+    match (f.family.as_ref().and_then(|x| x.mode), f.shape.as_ref()) {
+        (Some(m), Some(shape)) if shape.mode != Some(m) => format!(
+            "{by_branch}; its own shape matches {} best (MAC {}), not telling at this amplitude",
+            shape.mode.map_or("no mode".to_owned(), |k| format!("mode {}", k + 1)),
+            sig(shape.assurance, 3)
+        ),
+        _ => by_branch,
+    }
+}
+
 fn ramp_json(r: &RampComparison) -> serde_json::Value {
     serde_json::json!({
         "rate": number(r.ramp.settings.rate),
@@ -181,8 +199,10 @@ fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Va
         "report_cycles": s.report_cycles.iter().zip(&s.report_families).map(|((v, r), f)| match r {
             Ok(p) => {
                 let mut j = point_json(p);
-                j["family"] = family_json(f.as_ref().map(|(f, _)| f), &s.linear_hopf);
-                j["shot_from_branch"] = f.as_ref().map(|(_, k)| *k).into();
+                j["family"] = family_json(f.as_ref().and_then(|f| f.family.as_ref()), &s.linear_hopf);
+                j["shape_family"] = family_json(f.as_ref().and_then(|f| f.shape.as_ref()), &s.linear_hopf);
+                j["shot_from_branch"] = f.as_ref().map(|f| f.branch).into();
+                j["on_branch"] = f.as_ref().map(|f| f.on_branch).into();
                 j
             }
             Err(e) => serde_json::json!({ "speed": number(*v), "error": e }),
@@ -351,8 +371,8 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
                         sig(p.amplitude, 4),
                         sig(1.0 / p.period, 5),
                         p.stable,
-                        family_words(f.as_ref().map(|(f, _)| f), &s.linear_hopf),
-                        f.as_ref().map_or("—".to_owned(), |(_, k)| format!("branch {}", k + 1))
+                        report_family_words(f.as_ref(), &s.linear_hopf),
+                        f.as_ref().map_or("—".to_owned(), |f| format!("branch {}", f.branch + 1))
                     );
                 }
                 Err(e) => {
@@ -366,7 +386,8 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
     r.push_str(
         "Families: a cycle belongs to the family of the linear mode (Hopf point) whose displacement shape its \
          fundamental harmonic matches, by the modal assurance criterion MAC ≥ 0.9; a branch is labelled by its cycle \
-         of least amplitude. Grazings: the cycle whose largest (or least) y + aψ of a wheelset is exactly at the \
+         of least amplitude (nearest a Hopf point), a reported cycle by the branch it was shot from (continuity \
+         along it; its own shape's MAC is a check, weak at large amplitude). Grazings: the cycle whose largest (or least) y + aψ of a wheelset is exactly at the \
          flange clearance, located on the branch by Brent's method; the branch steps across it.\n\n",
     );
     for (k, b) in s.branches.iter().enumerate() {
@@ -515,7 +536,7 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
                 units.0,
                 sig(1.0 / p.period, 4),
                 if p.stable { "stable" } else { "unstable" },
-                family_words(f.as_ref().map(|(f, _)| f), &s.linear_hopf)
+                report_family_words(f.as_ref(), &s.linear_hopf)
             ),
             Err(e) => println!("  cycle at {} {speed}       {e}", sig(*v, 4)),
         }

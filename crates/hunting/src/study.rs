@@ -42,8 +42,22 @@ use crate::model::{NonlinearVehicle, linear_critical_speed};
 use crate::ramp::{RampDown, RampSettings, ramp_down};
 use numeric::Dopri5Options;
 
-/// A report cycle and the index of the branch it was shot from, or why there is none.
-type ShotCycle = Result<(BranchPoint, usize), String>;
+/// A report cycle, the branch it was shot from and the point it was shot from, or why there is none.
+type ShotCycle = Result<(BranchPoint, usize, bool), String>;
+
+/// The family of a report cycle.
+#[derive(Clone, Debug)]
+pub struct ReportFamily {
+    /// The branch whose nearest point it was shot from.
+    pub branch: usize,
+    /// Its stability is that point's (else the shooting left the branch for another cycle).
+    pub on_branch: bool,
+    /// The family: the branch's (by continuity along it) when `on_branch`, else `None` (unknown).
+    pub family: Option<Family>,
+    /// The family its own shape gives (the MAC of its fundamental harmonic): a check, less
+    /// telling at large amplitude, where the cycle is far from any linear mode's shape.
+    pub shape: Option<Family>,
+}
 
 /// Default ramp rate as a fraction of `V_c` per second.
 pub const DEFAULT_RAMP_FRACTION: f64 = 0.01;
@@ -102,9 +116,8 @@ pub struct HuntingStudy {
     pub ramps: Vec<RampComparison>,
     /// Cycles at the file's report speeds (or why none).
     pub report_cycles: Vec<(f64, Result<BranchPoint, String>)>,
-    /// The family of each report cycle (`None` where there is no cycle or its shape could not be
-    /// integrated), and the index of the branch it was shot from.
-    pub report_families: Vec<Option<(Family, usize)>>,
+    /// The family of each report cycle (`None` where there is no cycle).
+    pub report_families: Vec<Option<ReportFamily>>,
     /// Energy balance of the large-amplitude cycle at the top speed.
     pub energy: EnergyBalance,
     /// `(y + aψ, its rate)` over the large-amplitude cycle at the top speed.
@@ -329,7 +342,7 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
                     Err(format!("no cycle traced within {} of this speed", sigfig::sig(2.0 * step, 3)))
                 }
                 Some((k, p)) => shoot_cycle(&vehicle, &p.initial_state, p.period, speed, 0, &options)
-                    .map(|c| (BranchPoint::of(&c), k)),
+                    .map(|c| (BranchPoint::of(&c), k, c.stable == p.stable)),
             };
             (speed, result)
         })
@@ -337,13 +350,20 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     let report_families = report_cycles
         .iter()
         .map(|(_, r)| {
-            let (p, k) = r.as_ref().ok()?;
-            let c = fundamental_harmonic(&vehicle, &p.initial_state, p.period, p.speed, integrator_options).ok()?;
-            Some((family_of(&linear_hopf, &c, "the cycle itself".to_owned()), *k))
+            let (p, k, on_branch) = r.as_ref().ok()?;
+            let shape = fundamental_harmonic(&vehicle, &p.initial_state, p.period, p.speed, integrator_options)
+                .ok()
+                .map(|c| family_of(&linear_hopf, &c, "the cycle's own shape".to_owned()));
+            let family = branches[*k]
+                .family
+                .clone()
+                .filter(|_| *on_branch)
+                .map(|f| Family { from: format!("branch {} it was shot from, labelled by {}", k + 1, f.from), ..f });
+            Some(ReportFamily { branch: *k, on_branch: *on_branch, family, shape })
         })
         .collect();
     let report_cycles: Vec<(f64, Result<BranchPoint, String>)> =
-        report_cycles.into_iter().map(|(v, r)| (v, r.map(|(p, _)| p))).collect();
+        report_cycles.into_iter().map(|(v, r)| (v, r.map(|(p, _, _)| p))).collect();
     let warnings = table_warnings(&vehicle, &branches, &top_cycle, &report_cycles);
     Ok(HuntingStudy {
         warnings,

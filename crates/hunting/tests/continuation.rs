@@ -201,7 +201,8 @@ fn grazing_of_the_wheelset_flange(stiffness: f64) {
 #[test]
 fn study_finds_the_grazing_from_both_ends_and_labels_the_branches_by_their_mode() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/hunting-wheelset.toml");
-    let text = std::fs::read_to_string(path).unwrap().replace("flange_clearance = 0.0075", "flange_clearance = 0.002");
+    let text = std::fs::read_to_string(path).unwrap().replace("flange_clearance = 0.0075", "flange_clearance = 0.002")
+        + "report_speeds = [70.0]\n";
     assert!(text.contains("flange_clearance = 0.002"));
     let s = study(&HuntingVehicle::from_toml_str(&text, "hunting-wheelset.toml").unwrap()).unwrap();
     assert_eq!(s.linear_hopf.len(), 1, "a wheelset has one hunting mode");
@@ -218,4 +219,8 @@ fn study_finds_the_grazing_from_both_ends_and_labels_the_branches_by_their_mode(
         assert_eq!(family.mode, Some(0), "{family:?}");
         assert!(family.assurance > 0.99, "{family:?}");
     }
+    // The reported cycle, on a branch, of that branch's family, and its own shape agrees.
+    let f = s.report_families[0].as_ref().expect("a cycle at 70 m/s");
+    assert!(f.on_branch && f.family.as_ref().unwrap().mode == Some(0), "{f:?}");
+    assert_eq!(f.shape.as_ref().unwrap().mode, Some(0), "{f:?}");
 }
