@@ -299,6 +299,13 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
     match &s.nonlinear_critical {
         Ok(n) => {
             let _ = writeln!(r, "| nonlinear critical speed | {} {speed}: {} |", sig(n.speed, 6), n.how);
+            if let Some(large) = s.branches.first() {
+                let _ = writeln!(
+                    r,
+                    "| family of the large-amplitude branch | {} |",
+                    family_words(large.family.as_ref(), &s.linear_hopf)
+                );
+            }
         }
         Err(e) => {
             let _ = writeln!(r, "| nonlinear critical speed | not found: {e} |");
