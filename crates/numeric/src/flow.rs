@@ -122,8 +122,10 @@ pub struct Flow {
     pub derivative: DVector<f64>,
     /// The range of `x(t)` over `[0, T]`.
     pub range: StateRange,
-    /// The range of every switching function `σᵢ(x(t))` over `[0, T]`, interior extrema included
-    /// (component `i` is surface `i`; empty for a smooth field).
+    /// The range of every switching function `σᵢ(x(t))` over `[0, T]` (component `i` is surface
+    /// `i`; empty for a smooth field): interior extrema included wherever one could reach the
+    /// surface (so an extreme value near zero is exact to the integration); an extremum far
+    /// from it is bounded by the step ends, whose sign it has.
     pub switching_range: StateRange,
     /// Every crossing of a switching surface, in time order.
     pub events: Vec<SwitchingEvent>,
@@ -398,6 +400,11 @@ const EXCURSION_DEPTH: f64 = 1e-9;
 /// Brent's tolerance on the fraction θ of a step at which a switching function is extremal.
 const EXTREMUM_TOLERANCE: f64 = 1e-12;
 
+/// How far past the nearer end of a step, in units of the largest end rate `|dσ/dθ|`, an interior
+/// extremum of `σ` is searched for (a step's extension is a quartic close to its Taylor
+/// polynomial, whose excursion past an end is at most about half the end rate).
+const EXTREMUM_REACH: f64 = 2.0;
+
 /// The fraction of θ by which the rate `dσ/dθ` is differenced along the extension's tangent.
 const RATE_INCREMENT: f64 = 1e-6;
 
@@ -411,7 +418,10 @@ struct SwitchingScratch {
     start: Vec<f64>,
     end: Vec<f64>,
     rates: Vec<f64>,
+    /// `σ(x̃(θ))` at the last `θ` of [`SwitchingScratch::rates`].
     values: Vec<f64>,
+    at_start: Vec<f64>,
+    at_end: Vec<f64>,
 }
 
 impl SwitchingScratch {
@@ -426,6 +436,8 @@ impl SwitchingScratch {
             end: vec![0.0; surfaces],
             rates: vec![0.0; surfaces],
             values: vec![0.0; surfaces],
+            at_start: vec![0.0; surfaces],
+            at_end: vec![0.0; surfaces],
         }
     }
 
@@ -453,6 +465,7 @@ impl SwitchingScratch {
         for (k, rate) in rates.iter_mut().enumerate() {
             *rate = (self.plus[k] - self.minus[k]) / (2.0 * RATE_INCREMENT);
         }
+        field.switching(&self.point, &mut self.values);
     }
 }
 
@@ -470,13 +483,24 @@ fn switching_extrema<F: VectorField + ?Sized>(
     let mut start = std::mem::take(&mut scratch.start);
     let mut end = std::mem::take(&mut scratch.end);
     let mut rates = std::mem::take(&mut scratch.rates);
+    let mut at_start = std::mem::take(&mut scratch.at_start);
     scratch.rates(field, core, y, h, 0.0, &mut start);
+    at_start.copy_from_slice(&scratch.values);
     scratch.rates(field, core, y, h, 1.0, &mut end);
+    let mut at_end = std::mem::take(&mut scratch.at_end);
+    at_end.copy_from_slice(&scratch.values);
     let mut outcome = Ok(());
     for (i, extremum) in extrema.iter_mut().enumerate() {
         *extremum = None;
         // (A NaN product is no sign change either.)
         if start[i] * end[i] >= 0.0 || (start[i] * end[i]).is_nan() {
+            continue;
+        }
+        // An extremum cannot go further past the nearer end's value than the rate allows over the
+        // step (dσ/dθ for θ ∈ [0, 1]): one that cannot reach the surface is not searched (its
+        // range is then bounded by the step ends, whose sign it has).
+        let nearer = at_start[i].abs().min(at_end[i].abs());
+        if nearer > EXTREMUM_REACH * start[i].abs().max(end[i].abs()) {
             continue;
         }
         let rate = |theta: f64| -> Result<f64> {
@@ -499,6 +523,7 @@ fn switching_extrema<F: VectorField + ?Sized>(
         *extremum = Some((theta, scratch.values[i]));
     }
     (scratch.start, scratch.end, scratch.rates) = (start, end, rates);
+    (scratch.at_start, scratch.at_end) = (at_start, at_end);
     outcome
 }
 

@@ -177,10 +177,14 @@ fn a_grazing_is_located_at_the_closed_form_and_the_branch_steps_over_it() {
     assert!((g.point.amplitude - c).abs() < 1e-8);
     let (before, after) = (&branch.points[g.after], &branch.points[g.after + 1]);
     assert!(before.parameter < c * c && c * c < after.parameter);
-    // Every point's largest σ is √p − c, on both sides of the grazing.
+    // Every point's largest σ has the sign of √p − c, and is √p − c near the grazing (where the
+    // flow locates interior extrema; further off, the step ends bound it).
     for point in &branch.points {
-        let expected = point.parameter.sqrt() - c;
-        assert!((point.switching_range.max[0] - expected).abs() < 1e-8, "p = {}", point.parameter);
+        let (expected, max) = (point.parameter.sqrt() - c, point.switching_range.max[0]);
+        assert!(max * expected > 0.0, "p = {}", point.parameter);
+        if expected.abs() < 0.05 {
+            assert!((max - expected).abs() < 1e-8, "p = {}: {max} vs {expected}", point.parameter);
+        }
     }
     assert!(branch.points.last().unwrap().parameter > 0.9);
 }
