@@ -187,6 +187,7 @@ fn to_json(file: &Path, s: &HuntingStudy, units: (&str, &str)) -> serde_json::Va
         "nonlinear_critical_speed_fold": s.nonlinear_critical.as_ref().ok().and_then(|n| n.fold.as_ref()).map_or(serde_json::Value::Null, fold_json),
         "nonlinear_critical_speed_how": s.nonlinear_critical.as_ref().map_or_else(|e| e.clone(), |n| n.how.clone()),
         "linear_hopf_points": s.linear_hopf.iter().map(linear_hopf_json).collect::<Vec<_>>(),
+        "hopf_points_joined": s.joined_hopf.iter().map(|&(k, j)| serde_json::json!({ "hopf_point": k, "branch": j })).collect::<Vec<_>>(),
         "branches": s.branches.iter().map(|b| serde_json::json!({
             "origin": b.origin,
             "end": b.end.to_string(),
@@ -397,6 +398,15 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
          along it; its own shape's MAC is a check, weak at large amplitude). Grazings: the cycle whose largest (or least) y + aψ of a wheelset is exactly at the \
          flange clearance, located on the branch by Brent's method; the branch steps across it.\n\n",
     );
+    for &(k, j) in &s.joined_hopf {
+        let _ = writeln!(
+            r,
+            "No branch was started from Hopf point {} ({} {speed}): branch {} is of its family and reaches it.\n",
+            k + 1,
+            sig(s.linear_hopf[k].speed, 7),
+            j + 1
+        );
+    }
     for (k, b) in s.branches.iter().enumerate() {
         let _ = writeln!(
             r,

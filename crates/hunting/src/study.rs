@@ -11,9 +11,10 @@
 //!    stable cycle of the large-amplitude branch exists: the located fold of cycles where the
 //!    stable branch turns, or `V_c` where it shrinks into a supercritical Hopf point with no fold
 //!    below.
-//!    Every further Hopf point of the equilibrium in the range (another mode crossing into
-//!    instability, [`crate::families`]) starts a branch of its own in the same way, and every
-//!    branch and reported cycle is labelled by the family (linear mode) it belongs to.
+//!    Every branch and reported cycle is labelled by the family (linear mode) it belongs to, and
+//!    every further Hopf point of the equilibrium in the range (another mode crossing into
+//!    instability, [`crate::families`]) starts a branch of its own in the same way, unless a
+//!    traced branch is already of its family.
 //! 5. Ramp-downs at the file's rate (default [`DEFAULT_RAMP_FRACTION`] × `V_c` per second) and half
 //!    of it, from the top of the range, the independent second method. The speed where the
 //!    motion decays lags the nonlinear critical speed `V_nl`; once the cycle is gone the motion
@@ -108,6 +109,9 @@ pub struct HuntingStudy {
     pub speed_range: (f64, f64),
     /// Every Hopf point of the equilibrium in the range (the first is `V_c`), by speed.
     pub linear_hopf: Vec<LinearHopf>,
+    /// `(Hopf point, branch)`: a further Hopf point from which no branch was started because a
+    /// branch of its family was already traced (and reaches it).
+    pub joined_hopf: Vec<(usize, usize)>,
     /// The branches.
     pub branches: Vec<Branch>,
     /// The nonlinear critical speed, or why none was found.
@@ -232,29 +236,38 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
     {
         branches.push(b);
     }
-    // Every further Hopf point of the range (another mode becoming unstable above V_c) starts a
-    // branch of its own family; its cycles are unstable (the first mode is unstable there).
-    let linear_hopf = linear_hopf_points(&vehicle, speed_range)?;
-    if nonlinearity.creep_law != CreepLaw::Linear {
-        let smooth = vehicle.with_nonlinearity(crate::model::Nonlinearity { flange: None, ..nonlinearity.clone() });
-        for mode in linear_hopf.iter().filter(|m| m.speed > vc * (1.0 + 1e-9)).take(MAX_FURTHER_HOPF_BRANCHES) {
-            let origin = format!("the Hopf point at {} ({})", sigfig::sig(mode.speed, 7), mode.name());
-            if let Ok(h) = hopf_point(&smooth, mode.speed, mode.eigenvalue.im, 0)
-                && let Some(b) = from_hopf(&h, &origin)?
-            {
-                branches.push(b);
-            }
-        }
-    }
     // Each branch's family, from its cycle of least amplitude.
+    let linear_hopf = linear_hopf_points(&vehicle, speed_range)?;
     let integrator_options = &options.flow.integrator;
-    for b in &mut branches {
+    let label = |b: &mut Branch| {
         if let Some(p) = b.points.iter().min_by(|x, y| x.amplitude.total_cmp(&y.amplitude)) {
             let from =
                 format!("its cycle of least amplitude, {} at {}", sigfig::sig(p.amplitude, 4), sigfig::sig(p.speed, 7));
             b.family = fundamental_harmonic(&vehicle, &p.initial_state, p.period, p.speed, integrator_options)
                 .ok()
                 .map(|c| family_of(&linear_hopf, &c, from));
+        }
+    };
+    branches.iter_mut().for_each(label);
+    // Every further Hopf point of the range (another mode becoming unstable above V_c) starts a
+    // branch of its own family (its cycles are unstable: the first mode is unstable there),
+    // unless a branch of that family is already traced (the large-amplitude branch may end at it).
+    let mut joined_hopf = Vec::new();
+    if nonlinearity.creep_law != CreepLaw::Linear {
+        let smooth = vehicle.with_nonlinearity(crate::model::Nonlinearity { flange: None, ..nonlinearity.clone() });
+        let further = linear_hopf.iter().enumerate().filter(|(_, m)| m.speed > vc * (1.0 + 1e-9));
+        for (k, mode) in further.take(MAX_FURTHER_HOPF_BRANCHES) {
+            if let Some(j) = branches.iter().position(|b| b.family.as_ref().and_then(|f| f.mode) == Some(k)) {
+                joined_hopf.push((k, j));
+                continue;
+            }
+            let origin = format!("the Hopf point at {} ({})", sigfig::sig(mode.speed, 7), mode.name());
+            if let Ok(h) = hopf_point(&smooth, mode.speed, mode.eigenvalue.im, 0)
+                && let Some(mut b) = from_hopf(&h, &origin)?
+            {
+                label(&mut b);
+                branches.push(b);
+            }
         }
     }
     // The nonlinear critical speed from the large-amplitude branch.
@@ -373,6 +386,7 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
         hopf,
         speed_range,
         linear_hopf,
+        joined_hopf,
         branches,
         nonlinear_critical,
         ramps,
