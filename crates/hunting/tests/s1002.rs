@@ -177,7 +177,9 @@ fn a_cycle_beyond_the_geometry_table_is_warned_of() {
         origin: "the large-amplitude cycle at the top speed".into(),
         points: vec![outside.clone(), inside.clone()],
         folds: Vec::new(),
+        grazings: Vec::new(),
         end: hunting::branch::BranchEnd::SpeedRange,
+        family: None,
     };
     assert!(table_warnings(&vehicle, &[], &inside, &[]).is_empty());
     let warnings = table_warnings(&vehicle, std::slice::from_ref(&branch), &outside, &[(95.0, Ok(inside))]);
