@@ -452,9 +452,19 @@ impl SwitchingScratch {
         rates: &mut [f64],
     ) {
         let n = self.point.len();
-        core.dense(y, h, theta, 0..n, &mut self.point);
-        for i in 0..n {
-            self.tangent[i] = core.dense_derivative(y, h, theta, i);
+        if theta == 0.0 || theta == 1.0 {
+            // The continuous extension is Hermite at the step's ends: x̃(0) = y₀, x̃′(0) = h k₁,
+            // x̃(1) = y₁, x̃′(1) = h k₇. Every step asks for both ends, so no dense evaluation there.
+            let (x, k) = if theta == 0.0 { (y, &core.stages[0]) } else { (&core.y_new[..], &core.stages[6]) };
+            self.point.copy_from_slice(&x[..n]);
+            for (t, k) in self.tangent.iter_mut().zip(&k[..n]) {
+                *t = h * k;
+            }
+        } else {
+            core.dense(y, h, theta, 0..n, &mut self.point);
+            for i in 0..n {
+                self.tangent[i] = core.dense_derivative(y, h, theta, i);
+            }
         }
         for (sign, out) in [(1.0, &mut self.plus), (-1.0, &mut self.minus)] {
             for i in 0..n {

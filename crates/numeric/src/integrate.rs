@@ -473,3 +473,36 @@ where
     }
     Err(NumericError::IntegrationFailed { time: t, reason: "step budget (max_steps) exhausted" })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Dopri5Core;
+
+    /// The excursion search in `flow.rs` takes the step's ends from `y₀, h k₁` and `y₁, h k₇` instead
+    /// of the continuous extension: that is exact only because the extension is Hermite there.
+    #[test]
+    fn the_continuous_extension_is_hermite_at_the_step_ends() {
+        let mut rhs = |_t: f64, y: &[f64], out: &mut [f64]| -> crate::Result<()> {
+            out[0] = y[1];
+            out[1] = -y[0] + 0.3 * y[1] * y[1];
+            Ok(())
+        };
+        let (y, h) = ([1.0, 0.5], 0.1);
+        let mut core = Dopri5Core::new(2);
+        core.start(&mut rhs, 0.0, &y).expect("first stage");
+        core.attempt(&mut rhs, 0.0, &y, h, h).expect("one step");
+        let ends = [(0.0, y.to_vec(), core.stages[0].clone()), (1.0, core.y_new.clone(), core.stages[6].clone())];
+        let mut x = [0.0; 2];
+        for (theta, at, slope) in ends {
+            core.dense(&y, h, theta, 0..2, &mut x);
+            for i in 0..2 {
+                assert!((x[i] - at[i]).abs() <= 1e-15, "θ = {theta}: x̃ = {} against {}", x[i], at[i]);
+                let d = core.dense_derivative(&y, h, theta, i);
+                assert!((d - h * slope[i]).abs() <= 1e-15, "θ = {theta}: x̃′ = {d} against h k = {}", h * slope[i]);
+            }
+        }
+        // Inside the step it is not the chord: the test above is not trivially satisfied.
+        core.dense(&y, h, 0.5, 0..2, &mut x);
+        assert!((x[0] - 0.5 * (y[0] + core.y_new[0])).abs() > 1e-6);
+    }
+}
