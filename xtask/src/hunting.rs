@@ -76,6 +76,30 @@ fn point_json(p: &BranchPoint) -> serde_json::Value {
     })
 }
 
+/// A branch's grazings or folds as a Markdown list, one item each: what and where it is on the branch, its
+/// cycle, what more there is to say, and whether the root finder located it; nothing when there are none.
+fn special_points<'a>(
+    r: &mut String,
+    speed: &str,
+    points: impl Iterator<Item = (String, &'a BranchPoint, String, bool)>,
+) {
+    let mut any = false;
+    for (what, p, more, refined) in points {
+        let _ = writeln!(
+            r,
+            "- {what}: V = {} {speed}, amplitude {}, period {}{more}{}",
+            sig(p.speed, 7),
+            sig(p.amplitude, 5),
+            sig(p.period, 6),
+            if refined { "" } else { " (not refined)" }
+        );
+        any = true;
+    }
+    if any {
+        r.push('\n');
+    }
+}
+
 /// A fold: its cycle's point, whether the root finder located it, and the branch point before it.
 fn fold_json(f: &Fold) -> serde_json::Value {
     let mut j = point_json(&f.point);
@@ -417,35 +441,20 @@ fn report(file: &Path, s: &HuntingStudy, (length, speed): (&str, &str)) -> Strin
             b.end,
             family_words(b.family.as_ref(), &s.linear_hopf)
         );
-        for g in &b.grazings {
-            let _ = writeln!(
-                r,
-                "- grazing after point {}: V = {} {speed}, amplitude {}, period {}: {}{}",
-                g.after + 1,
-                sig(g.point.speed, 7),
-                sig(g.point.amplitude, 5),
-                sig(g.point.period, 6),
-                g.describe(),
-                if g.refined { "" } else { " (not refined)" }
-            );
-        }
-        if !b.grazings.is_empty() {
-            r.push('\n');
-        }
-        for f in &b.folds {
-            let _ = writeln!(
-                r,
-                "- fold of cycles after point {}: V = {} {speed}, amplitude {}, period {}{}",
-                f.after + 1,
-                sig(f.point.speed, 7),
-                sig(f.point.amplitude, 5),
-                sig(f.point.period, 6),
-                if f.refined { "" } else { " (not refined)" }
-            );
-        }
-        if !b.folds.is_empty() {
-            r.push('\n');
-        }
+        special_points(
+            &mut r,
+            speed,
+            b.grazings.iter().map(|g| {
+                (format!("grazing after point {}", g.after + 1), &g.point, format!(": {}", g.describe()), g.refined)
+            }),
+        );
+        special_points(
+            &mut r,
+            speed,
+            b.folds
+                .iter()
+                .map(|f| (format!("fold of cycles after point {}", f.after + 1), &f.point, String::new(), f.refined)),
+        );
         r.push_str("| speed | amplitude | period | stable | largest multiplier | residual | trivial multiplier − 1 |\n|---|---|---|---|---|---|---|\n");
         for p in &b.points {
             let _ = writeln!(
@@ -590,6 +599,39 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn special_points_are_listed_one_line_each_and_an_unrefined_one_says_so() {
+        let point = |speed, amplitude, period| BranchPoint {
+            speed,
+            amplitude,
+            period,
+            stable: true,
+            max_multiplier: 0.5,
+            residual: 0.0,
+            trivial_defect: 0.0,
+            initial_state: vec![],
+        };
+        let (a, b) = (point(76.08561234, 0.0075, 0.1862461), point(73.5387149, 0.012345678, 0.19));
+        let mut r = String::new();
+        special_points(
+            &mut r,
+            "m/s",
+            [
+                ("grazing after point 3".to_string(), &a, ": the flange".to_string(), true),
+                ("fold after point 9".to_string(), &b, String::new(), false),
+            ]
+            .into_iter(),
+        );
+        assert_eq!(
+            r,
+            "- grazing after point 3: V = 76.08561 m/s, amplitude 0.0075000, period 0.186246: the flange\n\
+             - fold after point 9: V = 73.53871 m/s, amplitude 0.012346, period 0.190000 (not refined)\n\n"
+        );
+        let mut none = String::new();
+        special_points(&mut none, "m/s", std::iter::empty());
+        assert!(none.is_empty(), "no list and no blank line without points: {none:?}");
+    }
 
     #[test]
     fn a_profile_geometry_is_stated_with_its_pair_and_table() {
