@@ -59,6 +59,25 @@ fn example_wheelset_gives_json_report_and_figures() {
             assert_eq!(g["touches"].as_f64().unwrap().abs(), 0.0075);
         }
     }
+    // Every frequency in Hz against the period of the smallest cycle, which tends to 2π/ω at the Hopf
+    // point: a shot orbit's time, not the eigenvalue the frequencies come from (a 2π slip fails here).
+    let smallest = branches
+        .iter()
+        .flat_map(|b| b["points"].as_array().unwrap())
+        .min_by(|p, q| p["amplitude"].as_f64().unwrap().total_cmp(&q["amplitude"].as_f64().unwrap()))
+        .unwrap();
+    let cycle_hz = 1.0 / smallest["period"].as_f64().unwrap();
+    for (what, hz) in [
+        ("linear_frequency_hz", &j["linear_frequency_hz"]),
+        ("linear_hopf_points[0].frequency_hz", &hopf_points[0]["frequency_hz"]),
+        ("branches[0].family.frequency_hz", &branches[0]["family"]["frequency_hz"]),
+    ] {
+        let hz = hz.as_f64().unwrap();
+        assert!(
+            (hz / cycle_hz - 1.0).abs() < 1e-2,
+            "{what} = {hz} Hz against 1/T = {cycle_hz} Hz of the smallest cycle"
+        );
+    }
     for branch in branches {
         for p in branch["points"].as_array().unwrap() {
             let speed = p["speed"].as_f64().unwrap();
