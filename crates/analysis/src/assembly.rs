@@ -7,7 +7,7 @@
 //! ([`raildyn::system::critical_speed_from_eigenvalues`]). The two must agree to
 //! [`CRITICAL_SPEED_AGREEMENT`]; where they do not, the exact value is trusted (it involves no
 //! rounding) and the disagreement is reported. The critical mode is named by the body that holds the
-//! largest share of its displacements. The paper's closed forms (eqs. 14, 42) and the kinematic
+//! largest share of its kinetic energy ([`numeric::body_shares`]). The paper's closed forms (eqs. 14, 42) and the kinematic
 //! wavelength are for a single wheelset or a rigid bogie only, and are not given here.
 //!
 //! Sensitivities `S_θ = (θ/V_c) ∂V_c/∂θ` to every value θ of the file come from the derivative of
@@ -493,7 +493,7 @@ pub fn assembly_report(file: &str, a: &Analysis, speed_unit: &str) -> String {
         r.push_str(&format!("\n{e}.\n"));
     }
     if let Some(m) = &a.critical_mode {
-        r.push_str("\n## The critical mode, body by body\n\n| body | share of the displacements |\n|---|---|\n");
+        r.push_str("\n## The critical mode, body by body\n\n| body | share of the kinetic energy |\n|---|---|\n");
         for (body, share) in &m.shares {
             r.push_str(&format!("| {body} | {} |\n", sig(*share, 3)));
         }

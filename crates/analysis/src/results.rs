@@ -81,7 +81,8 @@ pub struct ModeTrack {
 pub struct CriticalMode {
     /// A name: the body (or bogie) with the largest share and the kind of motion.
     pub name: String,
-    /// Share of each body (sum 1), `Σ|φᵢ|² / Σ|φ|²` over the displacement part of the eigenvector.
+    /// Share of each body (sum 1) in the mode's kinetic energy, `φ_βᴴ M_ββ φ_β / Σ_γ φ_γᴴ M_γγ φ_γ` over the
+    /// displacement part φ of the eigenvector ([`numeric::body_shares`]): the same in any units.
     pub shares: BTreeMap<String, f64>,
 }
 

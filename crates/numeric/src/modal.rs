@@ -23,7 +23,7 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use crate::eigen::{eigenvalues, eigenvector};
-use crate::error::{NumericError, Result};
+use crate::error::{NumericError, Result, ensure_dimension};
 use crate::locus::root_locus;
 
 /// A linear system `x' = A(V) x` whose state matrix depends on speed.
@@ -34,6 +34,12 @@ pub trait SpeedDependentSystem {
     fn coordinate(&self, i: usize) -> (String, String);
     /// The 2n×2n first-order state matrix at speed `speed` (file units).
     fn state_matrix(&self, speed: f64) -> nalgebra::DMatrix<f64>;
+    /// The n×n mass matrix `M` of the coordinates (the kinetic energy is `½ q̇ᵀ M q̇`), which weighs the
+    /// bodies' shares in a mode ([`body_shares`]). `None` for a system that does not have one; its modes
+    /// can then be shared out only when all its coordinates belong to one body.
+    fn mass_matrix(&self) -> Option<nalgebra::DMatrix<f64>> {
+        None
+    }
 }
 
 /// One eigenvalue at one speed.
@@ -350,7 +356,16 @@ pub struct ThresholdCrossing {
 }
 
 /// The share of each body in the mode of eigenvalue `eigenvalue` at `speed`: the bodies in order of
-/// first appearance among the coordinates, each with `Σ_{i ∈ body} |φᵢ|² / Σ |φᵢ|²` (displacements).
+/// first appearance among the coordinates, each with the fraction of the mode's kinetic energy it holds,
+///
+/// `sᵦ = Re(φ_βᴴ M_ββ φ_β) / Σ_γ Re(φ_γᴴ M_γγ φ_γ)`,
+///
+/// φ the displacement part of the eigenvector and `M_ββ` the block of the mass matrix
+/// ([`SpeedDependentSystem::mass_matrix`]) between the body's own coordinates (the velocity `λφ` has the
+/// common factor `|λ|²`, which cancels). Weighing by mass makes the shares a property of the motion, not of
+/// the units: a displacement in feet and a yaw in radians are not comparable, their kinetic energies are.
+/// A system without a mass matrix gets the share 1 when all its coordinates belong to one body, and an
+/// error otherwise.
 pub fn body_shares<S: SpeedDependentSystem + ?Sized>(
     system: &S,
     speed: f64,
@@ -359,20 +374,41 @@ pub fn body_shares<S: SpeedDependentSystem + ?Sized>(
     let a = checked_matrix(system, speed)?;
     let phi = eigenvector(&a, eigenvalue)?;
     let n = system.coordinate_count();
-    let total: f64 = (0..n).map(|i| phi[i].norm_sqr()).sum();
-    if !(total > 0.0 && total.is_finite()) {
-        return Err(NumericError::InvalidArgument { what: "mode shape", reason: "its displacement part is zero" });
-    }
+    let bodies: Vec<String> = (0..n).map(|i| system.coordinate(i).1).collect();
     let mut shares: Vec<(String, f64)> = Vec::new();
-    for i in 0..n {
-        let (_, body) = system.coordinate(i);
-        let x = phi[i].norm_sqr() / total;
-        match shares.iter_mut().find(|(b, _)| *b == body) {
-            Some(entry) => entry.1 += x,
-            None => shares.push((body, x)),
+    for body in &bodies {
+        if !shares.iter().any(|(b, _)| b == body) {
+            shares.push((body.clone(), 0.0));
         }
     }
-    Ok(shares)
+    let Some(mass) = system.mass_matrix() else {
+        return match shares.len() {
+            1 => Ok(vec![(shares.swap_remove(0).0, 1.0)]),
+            _ => Err(NumericError::InvalidArgument {
+                what: "mode shape",
+                reason: "its bodies' shares need the mass matrix, which the system does not give",
+            }),
+        };
+    };
+    ensure_dimension("mass matrix rows", n, mass.nrows())?;
+    ensure_dimension("mass matrix columns", n, mass.ncols())?;
+    for (i, bi) in bodies.iter().enumerate() {
+        let entry = shares.iter_mut().find(|(b, _)| b == bi).expect("every body is listed");
+        for (j, bj) in bodies.iter().enumerate() {
+            if bi == bj {
+                entry.1 += (phi[i].conj() * phi[j]).re * mass[(i, j)];
+            }
+        }
+    }
+    let total: f64 = shares.iter().map(|(_, e)| e).sum();
+    // A body that barely moves may come out a rounding error below zero; beyond that M is not positive.
+    if !(total > 0.0 && total.is_finite()) || shares.iter().any(|(_, e)| *e < -64.0 * f64::EPSILON * total) {
+        return Err(NumericError::InvalidArgument {
+            what: "mode shape",
+            reason: "its kinetic energy is not positive (a zero displacement part, or a mass matrix that is not positive definite)",
+        });
+    }
+    Ok(shares.into_iter().map(|(b, e)| (b, e.max(0.0) / total)).collect())
 }
 
 #[cfg(test)]
@@ -571,6 +607,50 @@ mod tests {
                 .state_matrix()
                 .unwrap()
         }
+        fn mass_matrix(&self) -> Option<DMatrix<f64>> {
+            Some(DMatrix::identity(3, 3))
+        }
+    }
+
+    /// Two bodies of masses 1 and 4 on ground springs 5 and 20, coupled by a spring 2, undamped:
+    /// `det(K − ω²M) = 4ω⁴ − 50ω² + 150 = 0`, so ω² = 5 with `φ = (1, 1)` and ω² = 7.5 with
+    /// `φ = (1, −1/4)`. Kinetic energies `m|φ|²`: (1, 4) and (1, 1/4), shares 0.2/0.8 and 0.8/0.2, where the
+    /// displacements alone would give 0.5/0.5 and 16/17 (or, with the heavy body's coordinate in other
+    /// units, anything).
+    struct Unequal(Option<DMatrix<f64>>);
+    impl SpeedDependentSystem for Unequal {
+        fn coordinate_count(&self) -> usize {
+            2
+        }
+        fn coordinate(&self, i: usize) -> (String, String) {
+            (format!("q{i}"), if i == 0 { "light".into() } else { "heavy".into() })
+        }
+        fn state_matrix(&self, _: f64) -> DMatrix<f64> {
+            SecondOrderSystem {
+                mass: DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1.0, 4.0])),
+                damping: DMatrix::zeros(2, 2),
+                stiffness: DMatrix::from_row_slice(2, 2, &[7.0, -2.0, -2.0, 22.0]),
+            }
+            .state_matrix()
+            .unwrap()
+        }
+        fn mass_matrix(&self) -> Option<DMatrix<f64>> {
+            self.0.clone()
+        }
+    }
+
+    #[test]
+    fn shares_are_of_the_kinetic_energy() {
+        let system = Unequal(Some(DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1.0, 4.0]))));
+        for (omega2, light) in [(5.0f64, 0.2), (7.5, 0.8)] {
+            let shares = body_shares(&system, 1.0, Complex64::new(0.0, omega2.sqrt())).unwrap();
+            assert_eq!(shares[0].0, "light");
+            assert!((shares[0].1 - light).abs() < 1e-12 && (shares[1].1 - (1.0 - light)).abs() < 1e-12, "{shares:?}");
+        }
+        // Without a mass matrix two bodies cannot be shared out; a non-positive one is refused.
+        assert!(body_shares(&Unequal(None), 1.0, Complex64::new(0.0, 5f64.sqrt())).is_err());
+        let negative = Unequal(Some(DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1.0, -4.0]))));
+        assert!(body_shares(&negative, 1.0, Complex64::new(0.0, 5f64.sqrt())).is_err());
     }
 
     #[test]

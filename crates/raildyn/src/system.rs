@@ -250,6 +250,10 @@ impl SpeedDependentSystem for VehicleSystem {
         a.view_mut((n, n), (n, n)).copy_from(&(-(&self.mass_inverse * self.damping(speed))));
         a
     }
+
+    fn mass_matrix(&self) -> Option<DMatrix<f64>> {
+        Some(self.mass.clone())
+    }
 }
 
 /// Widest step of the initial grid of the eigenvalue scan, in `ln V` (about 10 % in speed).

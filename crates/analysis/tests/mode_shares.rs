@@ -1,0 +1,89 @@
+//! The critical mode's body shares of the assembled example vehicles, recomputed by another route,
+//! and the same in either unit system.
+//!
+//! * At the exact critical speed the eigenvector of the least stable eigenvalue (nalgebra's Schur
+//!   eigenvalues) is taken as the right singular vector of `A − λI` for its least singular value
+//!   (nalgebra's complex SVD, not the analysis' inverse iteration), and each body's share is its
+//!   kinetic energy `Σ_{i,j ∈ body} Re(φ̄ᵢ M_ij φⱼ)` over the total.
+//! * The same vehicle written in imperial units gets the same shares and the same mode name: the
+//!   shares are of energy, which does not depend on whether a displacement is in feet or metres
+//!   while a yaw is in radians.
+
+use analysis::{AssemblyAnalyzer, Options};
+use numeric::{Complex64, DMatrix, SpeedDependentSystem};
+use raildyn::Vehicle;
+use raildyn::system::VehicleSystem;
+use raildyn::units::UnitSystem;
+use std::collections::BTreeMap;
+
+const FILES: [&str; 3] = ["flexible-bogie.toml", "freight-wagon.toml", "passenger-coach.toml"];
+
+fn example(name: &str) -> Vehicle {
+    let path = format!("{}/../../vehicles/{name}", env!("CARGO_MANIFEST_DIR"));
+    Vehicle::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// Kinetic-energy shares of the mode of the least stable eigenvalue at `speed`, by SVD.
+fn shares_by_svd(system: &VehicleSystem, speed: f64) -> BTreeMap<String, f64> {
+    let a = system.state_matrix(speed);
+    let lambda = a.complex_eigenvalues().iter().copied().max_by(|x, y| x.re.total_cmp(&y.re)).expect("roots");
+    let shifted = a.map(|x| Complex64::new(x, 0.0)) - DMatrix::<Complex64>::identity(a.nrows(), a.ncols()) * lambda;
+    let svd = shifted.svd(false, true);
+    let v_t = svd.v_t.expect("asked for V");
+    let least = (0..svd.singular_values.len())
+        .min_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]))
+        .expect("singular values");
+    let phi: Vec<Complex64> = v_t.row(least).iter().map(|z| z.conj()).collect();
+    let n = system.coordinate_count();
+    let mass = system.mass();
+    let mut energy: BTreeMap<String, f64> = BTreeMap::new();
+    for i in 0..n {
+        for j in 0..n {
+            if system.coordinate(i).1 == system.coordinate(j).1 {
+                *energy.entry(system.coordinate(i).1).or_default() += (phi[i].conj() * phi[j]).re * mass[(i, j)];
+            }
+        }
+    }
+    let total: f64 = energy.values().sum();
+    energy.into_iter().map(|(b, e)| (b, e / total)).collect()
+}
+
+#[test]
+fn the_critical_modes_shares_are_its_bodies_kinetic_energies() {
+    for file in FILES {
+        let vehicle = example(file);
+        let analysis = AssemblyAnalyzer::new(vehicle.kind()).unwrap().analyze(&vehicle, &Options::default()).unwrap();
+        let mode = analysis.critical_mode.as_ref().expect("every example hunts");
+        let system = VehicleSystem::from_vehicle(&vehicle).unwrap();
+        let expected = shares_by_svd(&system, analysis.critical_speed.unwrap());
+        assert_eq!(mode.shares.keys().collect::<Vec<_>>(), expected.keys().collect::<Vec<_>>(), "{file}");
+        for (body, share) in &mode.shares {
+            assert!((share - expected[body]).abs() < 1e-6, "{file}: {body}: {share} against {} by SVD", expected[body]);
+        }
+        // The name is that of the body with the largest share.
+        let main = expected.iter().max_by(|x, y| x.1.total_cmp(y.1)).unwrap().0;
+        let group = main.split(',').next().unwrap().trim().trim_end_matches(" frame");
+        assert!(mode.name.starts_with(group), "{file}: {} for the largest share of {main}", mode.name);
+    }
+}
+
+#[test]
+fn the_critical_modes_shares_and_name_are_the_same_in_imperial_units() {
+    for file in FILES {
+        let si = example(file);
+        let imperial = si.to_units(UnitSystem::Imperial);
+        let analyze = |v: &Vehicle| AssemblyAnalyzer::new(v.kind()).unwrap().analyze(v, &Options::default()).unwrap();
+        let (a, b) = (analyze(&si), analyze(&imperial));
+        let (ma, mb) = (a.critical_mode.unwrap(), b.critical_mode.unwrap());
+        assert_eq!(ma.name, mb.name, "{file}");
+        // 1e-6: the coach's two hunting modes are 0.05 m/s apart, so its eigenvector moves by about 1e-8
+        // with the last-digit differences of the converted values.
+        for (body, share) in &ma.shares {
+            assert!(
+                (share - mb.shares[body]).abs() < 1e-6,
+                "{file}: {body}: {share} (SI) against {} (imperial)",
+                mb.shares[body]
+            );
+        }
+    }
+}
