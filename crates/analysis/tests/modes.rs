@@ -1,6 +1,9 @@
-//! The critical mode's body shares of the assembled example vehicles, recomputed by another route,
-//! and the same in either unit system.
+//! The modes of the assembled example vehicles, recomputed by another route: the modal table, the
+//! critical mode's body shares, and both the same in either unit system.
 //!
+//! * At three speeds of the modal table every mode's frequency and damping ratio is one of the
+//!   roots of the state matrix by nalgebra's Schur decomposition (`|Im λ|/2π`, `−Re λ/|λ|`), and every
+//!   root is some mode's.
 //! * At the exact critical speed the eigenvector of the least stable eigenvalue (nalgebra's Schur
 //!   eigenvalues) is taken as the right singular vector of `A − λI` for its least singular value
 //!   (nalgebra's complex SVD, not the analysis' inverse iteration), and each body's share is its
@@ -84,6 +87,47 @@ fn the_critical_modes_shares_and_name_are_the_same_in_imperial_units() {
                 "{file}: {body}: {share} (SI) against {} (imperial)",
                 mb.shares[body]
             );
+        }
+    }
+}
+
+#[test]
+fn every_mode_in_the_table_is_a_root_of_the_state_matrix_at_its_speed() {
+    for file in FILES {
+        let vehicle = example(file);
+        let a = AssemblyAnalyzer::new(vehicle.kind()).unwrap().analyze(&vehicle, &Options::default()).unwrap();
+        let system = VehicleSystem::from_vehicle(&vehicle).unwrap();
+        assert!(!a.modes.is_empty() && a.modal_speeds.len() >= 3, "{file}");
+        for k in [0, a.modal_speeds.len() / 2, a.modal_speeds.len() - 1] {
+            let v = a.modal_speeds[k];
+            // One root of each conjugate pair (Im ≥ 0). The table follows as many branches as the state
+            // matrix has such roots at the lowest speed; where two real roots meet and become a pair,
+            // their two branches are its two conjugates and show the same frequency and damping ratio.
+            // So: every mode is a root, and every root is some mode.
+            let roots: Vec<(f64, f64)> = system
+                .state_matrix(v)
+                .complex_eigenvalues()
+                .iter()
+                .filter(|z| z.im >= 0.0 && z.norm() > 0.0)
+                .map(|z| (-z.re / z.norm(), z.im / std::f64::consts::TAU))
+                .collect();
+            let same =
+                |(z, f): (f64, f64), (zr, fr): (f64, f64)| (zr - z).abs() < 1e-8 && (fr - f).abs() < 1e-8 * (1.0 + f);
+            let table: Vec<(f64, f64)> =
+                a.modes.iter().map(|m| (m.damping_ratio[k].expect("no zero root"), m.frequency_hz[k])).collect();
+            for (m, &entry) in a.modes.iter().zip(&table) {
+                assert!(
+                    roots.iter().any(|&r| same(entry, r)),
+                    "{file}: mode {} at {v}: {entry:?} is not among {roots:?}",
+                    m.mode
+                );
+            }
+            for &r in &roots {
+                assert!(
+                    table.iter().any(|&entry| same(entry, r)),
+                    "{file}: the root {r:?} at {v} is in no mode of {table:?}"
+                );
+            }
         }
     }
 }
