@@ -43,7 +43,7 @@ fn mode_numbers(branches: &[Vec<numeric::ModalPoint>]) -> Vec<(usize, bool)> {
 /// The modal sweep of `system` at `count` equal steps up to `top`, with the least damping and the
 /// threshold speed.
 pub(crate) fn modal_results(
-    system: &impl SpeedDependentSystem,
+    system: &(impl SpeedDependentSystem + Sync),
     top: f64,
     count: usize,
     threshold: f64,
@@ -78,7 +78,7 @@ pub(crate) fn modal_results(
 
 /// The shares of every body in the mode of `eigenvalue` at `speed`, named by `name(main body)`.
 pub(crate) fn critical_mode(
-    system: &impl SpeedDependentSystem,
+    system: &(impl SpeedDependentSystem + Sync),
     speed: f64,
     eigenvalue: Complex64,
     name: impl Fn(&str) -> String,

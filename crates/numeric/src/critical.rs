@@ -42,7 +42,9 @@ use num_complex::Complex64;
 use crate::eigen::{eigenvalue_order, eigenvalues_into, eigenvector, spectral_abscissa};
 use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
 use crate::interpolation::{BranchModel, Cubic, LocalStencil};
+use crate::locus::PARALLEL_ORDER;
 use crate::tracking::{BranchMatcher, continuation_cost, predict};
+use rayon::prelude::*;
 
 /// Settings for [`scan_stability`].
 #[derive(Debug, Clone, PartialEq)]
@@ -206,6 +208,69 @@ pub fn scan_stability<F>(family: F, lower: f64, upper: f64, options: &ScanOption
 where
     F: FnMut(f64) -> Result<DMatrix<f64>>,
 {
+    scan(family, None, lower, upper, options)
+}
+
+/// [`scan_stability`] with the initial grid solved on all of rayon's threads when `A(p)` is of
+/// order 16 or more (below it, serially): the grid is taken from the low end in chunks of one
+/// sample per thread, each chunk's eigenvalues solved in parallel and then matched in grid order,
+/// so that every sample, the refinement and the crossings are those of [`scan_stability`], bit for
+/// bit. With [`ScanOptions::stop_at_first_loss`] the samples of the last chunk past the stop (at
+/// most one fewer than the threads) are solved and not used; they count in
+/// [`StabilityScan::evaluations`]. The refinement and the root finder are serial.
+///
+/// # Errors
+/// As [`scan_stability`].
+pub fn scan_stability_parallel<F>(family: F, lower: f64, upper: f64, options: &ScanOptions) -> Result<StabilityScan>
+where
+    F: Fn(f64) -> Result<DMatrix<f64>> + Sync,
+{
+    let solve = |points: &[f64]| -> Vec<Result<GridSpectrum>> {
+        points.par_iter().map(|&p| grid_spectrum(&family, p)).collect()
+    };
+    scan(&family, Some(&solve), lower, upper, options)
+}
+
+/// The spectra of the initial grid at a list of points, in order (the parallel scan's).
+type GridSolver<'a> = &'a dyn Fn(&[f64]) -> Vec<Result<GridSpectrum>>;
+
+/// `A(p)`'s order, and its unsorted eigenvalues or the error finiteness or the solver gave.
+type GridSpectrum = (usize, Result<Vec<Complex64>>);
+
+/// What [`Evaluator::spectrum`] computes at `p` that needs no state of the scan.
+fn grid_spectrum(family: &impl Fn(f64) -> Result<DMatrix<f64>>, p: f64) -> Result<GridSpectrum> {
+    let a = square(family(p)?)?;
+    let values = finite(&a).and_then(|()| {
+        let mut values = Vec::with_capacity(a.nrows());
+        eigenvalues_into(&a, &mut values)?;
+        Ok(values)
+    });
+    Ok((a.nrows(), values))
+}
+
+/// `A(p)` if it is square and not empty.
+fn square(a: DMatrix<f64>) -> Result<DMatrix<f64>> {
+    ensure_dimension("family matrix A(p) columns (must be square)", a.nrows(), a.ncols())?;
+    if a.nrows() == 0 {
+        return Err(NumericError::InvalidArgument { what: "family matrix A(p)", reason: "is empty" });
+    }
+    Ok(a)
+}
+
+fn finite(a: &DMatrix<f64>) -> Result<()> {
+    ensure_finite(a.iter(), "family matrix A(p)")
+}
+
+fn scan<F>(
+    family: F,
+    solver: Option<GridSolver<'_>>,
+    lower: f64,
+    upper: f64,
+    options: &ScanOptions,
+) -> Result<StabilityScan>
+where
+    F: FnMut(f64) -> Result<DMatrix<f64>>,
+{
     ensure_finite([lower].iter(), "interval lower bound")?;
     ensure_finite([upper].iter(), "interval upper bound")?;
     if lower >= upper {
@@ -226,7 +291,7 @@ where
         predicted: Vec::new(),
         samples: Vec::with_capacity(intervals.min(1024) + 1),
     };
-    scanner.initial_grid(lower, upper, intervals, options.stop_at_first_loss)?;
+    scanner.initial_grid(lower, upper, intervals, options.stop_at_first_loss, solver)?;
     let Refinement { brackets, unresolved } = scanner.refine(options.max_refinement_depth)?;
 
     let absolute_floor = 1e-3 * (upper - lower);
@@ -286,15 +351,22 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Evaluator<F> {
 
     fn matrix(&mut self, p: f64) -> Result<DMatrix<f64>> {
         self.evaluations += 1;
-        let a = (self.family)(p)?;
-        let n = a.nrows();
-        ensure_dimension("family matrix A(p) columns (must be square)", n, a.ncols())?;
-        if n == 0 {
-            return Err(NumericError::InvalidArgument { what: "family matrix A(p)", reason: "is empty" });
-        }
-        ensure_dimension("family matrix A(p) size", *self.order.get_or_insert(n), n)?;
-        ensure_finite(a.iter(), "family matrix A(p)")?;
+        let a = square((self.family)(p)?)?;
+        self.check_order(a.nrows())?;
+        finite(&a)?;
         Ok(a)
+    }
+
+    fn check_order(&mut self, n: usize) -> Result<()> {
+        ensure_dimension("family matrix A(p) size", *self.order.get_or_insert(n), n)
+    }
+
+    /// [`Self::spectrum`] from what [`grid_spectrum`] computed (elsewhere).
+    fn accept(&mut self, solved: Result<GridSpectrum>) -> Result<Vec<Complex64>> {
+        self.evaluations += 1;
+        let (n, values) = solved?;
+        self.check_order(n)?;
+        values
     }
 
     /// Unordered eigenvalues of `A(p)`.
@@ -369,15 +441,45 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
     /// [`FIRST_LOSS_MARGIN`] samples past the first stable-to-unstable
     /// interval (at least four samples, the smallest stencil), or only the
     /// first sample if it is unstable.
-    fn initial_grid(&mut self, lower: f64, upper: f64, intervals: usize, stop_at_first_loss: bool) -> Result<()> {
+    ///
+    /// With a `solver`, once the first sample shows `A(p)` to be of order [`PARALLEL_ORDER`] or
+    /// more, the samples are solved by it in chunks of one per rayon thread and taken in order.
+    fn initial_grid(
+        &mut self,
+        lower: f64,
+        upper: f64,
+        intervals: usize,
+        stop_at_first_loss: bool,
+        solver: Option<GridSolver<'_>>,
+    ) -> Result<()> {
         let spacing = (upper - lower) / intervals as f64;
+        let point = |k: usize| if k == intervals { upper } else { lower + k as f64 * spacing };
         let mut stop_after: Option<usize> = None;
+        // Solved samples not yet taken, the next one last.
+        let mut solved: Vec<Result<GridSpectrum>> = Vec::new();
+        let chunk = rayon::current_num_threads().max(1);
         for k in 0..=intervals {
             if stop_after.is_some_and(|last| k > last) {
                 break;
             }
-            let p = if k == intervals { upper } else { lower + k as f64 * spacing };
-            let mut values = self.evaluator.spectrum(p)?;
+            let p = point(k);
+            let parallel = solver.filter(|_| self.evaluator.order.is_some_and(|n| n >= PARALLEL_ORDER));
+            let mut values = match parallel {
+                Some(solve) => {
+                    if solved.is_empty() {
+                        let end = (k + chunk).min(intervals + 1).min(stop_after.map_or(usize::MAX, |last| last + 1));
+                        let points: Vec<f64> = (k..end).map(point).collect();
+                        solved = solve(&points);
+                        solved.reverse();
+                    }
+                    let next = solved.pop().ok_or(NumericError::InvalidArgument {
+                        what: "initial grid",
+                        reason: "was solved past its end",
+                    })?;
+                    self.evaluator.accept(next)?
+                }
+                None => self.evaluator.spectrum(p)?,
+            };
             let ambiguous = match self.samples.len() {
                 0 => {
                     values.sort_unstable_by(eigenvalue_order);
@@ -404,6 +506,8 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
                 }
             }
         }
+        // Solved past the stop and not used, but solved.
+        self.evaluator.evaluations += solved.len();
         Ok(())
     }
 
@@ -871,6 +975,63 @@ mod tests {
         assert_eq!(whole.verdict(), StabilityVerdict::UnstableAtLowerEnd);
         assert_eq!(first.verdict(), StabilityVerdict::UnstableAtLowerEnd);
         assert_eq!(first.evaluations, 1);
+    }
+
+    /// A dense 16 × 16 family (order [`PARALLEL_ORDER`], so the parallel scan solves its grid on all
+    /// threads): eight pairs `r_i(p) ± iω_i` under a fixed similarity `Q D(p) Q⁻¹`, one pair losing
+    /// stability at `p = π/6` (`r = sin p − 0.5`), regaining it at `5π/6`, another pair crossing at
+    /// `p = 2.5` (`r = 0.4 (p − 2.5)`), the rest damped.
+    fn dense_family() -> impl Fn(f64) -> Result<DMatrix<f64>> + Sync {
+        const PAIRS: usize = 8;
+        let n = 2 * PAIRS;
+        let q = DMatrix::from_fn(n, n, |i, j| if i == j { 2.0 } else { ((7 * i + 3 * j) % 11) as f64 / 22.0 - 0.25 });
+        let q_inverse = q.clone().try_inverse().expect("Q is diagonally dominant");
+        move |p: f64| {
+            let mut d = DMatrix::zeros(n, n);
+            for k in 0..PAIRS {
+                let r = match k {
+                    0 => p.sin() - 0.5,
+                    1 => 0.4 * (p - 2.5),
+                    _ => -0.3 - 0.1 * k as f64 + 0.05 * (p * k as f64).cos(),
+                };
+                let omega = 1.0 + 0.7 * k as f64 + 0.1 * p;
+                d[(2 * k, 2 * k)] = r;
+                d[(2 * k + 1, 2 * k + 1)] = r;
+                d[(2 * k, 2 * k + 1)] = omega;
+                d[(2 * k + 1, 2 * k)] = -omega;
+            }
+            Ok(&q * d * &q_inverse)
+        }
+    }
+
+    /// The parallel scan is the serial scan, bit for bit, on any number of threads: every sample,
+    /// every crossing (π/6 from the closed form), the resolution; it solves at most `threads − 1`
+    /// samples more, past the stop. Likewise the parallel root locus.
+    #[test]
+    fn the_parallel_scan_and_locus_are_the_serial_ones_bit_for_bit() {
+        let family = dense_family();
+        for stop_at_first_loss in [false, true] {
+            let options = ScanOptions { initial_intervals: 41, stop_at_first_loss, ..ScanOptions::default() };
+            let serial = scan_stability(&family, 0.0, 4.0, &options).unwrap();
+            assert!((serial.critical().unwrap().parameter - std::f64::consts::FRAC_PI_6).abs() < 1e-11);
+            for threads in [1, 2, 3, 5] {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+                let parallel = pool.install(|| scan_stability_parallel(&family, 0.0, 4.0, &options)).unwrap();
+                assert_eq!(parallel.crossings, serial.crossings, "{threads} threads, stop {stop_at_first_loss}");
+                assert_eq!(parallel.abscissa_samples, serial.abscissa_samples, "{threads} threads");
+                assert_eq!(parallel.resolution, serial.resolution, "{threads} threads");
+                assert_eq!(parallel.abscissa_at_upper.to_bits(), serial.abscissa_at_upper.to_bits());
+                let extra = parallel.evaluations - serial.evaluations;
+                assert!(extra < threads.max(1), "{threads} threads: {extra} more evaluations");
+                if !stop_at_first_loss {
+                    assert_eq!(extra, 0, "the whole grid is used");
+                }
+            }
+        }
+        let params: Vec<f64> = (0..50).map(|k| 0.08 * k as f64).collect();
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
+        let parallel = pool.install(|| crate::locus::root_locus_parallel(&family, &params)).unwrap();
+        assert_eq!(parallel, crate::locus::root_locus(&family, &params).unwrap());
     }
 
     #[test]

@@ -5,6 +5,7 @@
 //! complex-conjugate pair the member with `Im λ > 0` comes first.
 
 use std::cmp::Ordering;
+use std::sync::atomic::{AtomicUsize, Ordering as AtomicOrdering};
 
 use nalgebra::{DMatrix, DVector, SMatrix, Schur};
 use num_complex::Complex64;
@@ -51,11 +52,29 @@ pub fn eigenvalues_fixed<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<[Comp
     Ok(values)
 }
 
+/// Smallest order whose eigenvalue solves [`eigenvalue_solves`] counts.
+pub const COUNTED_ORDER: usize = 9;
+
+static SOLVES: AtomicUsize = AtomicUsize::new(0);
+
+/// How many eigenvalue problems of order [`COUNTED_ORDER`] or more the crate's eigenvalue solvers
+/// (every function here, the scans, sweeps and loci built on them) have been given in this process,
+/// on any thread: a statistic for tests and benchmarks that count work rather than time it on a
+/// shared machine (compare two readings). A solve of order 9 costs several microseconds, so the
+/// count (one relaxed atomic addition) costs nothing measurable; the paper's 4 × 4 and 8 × 8 solves,
+/// about a microsecond each and millions in a sweep on all cores, are not counted.
+pub fn eigenvalue_solves() -> usize {
+    SOLVES.load(AtomicOrdering::Relaxed)
+}
+
 /// Unsorted eigenvalues into a reusable buffer (cleared first).
 pub(crate) fn eigenvalues_into(a: &DMatrix<f64>, out: &mut Vec<Complex64>) -> Result<()> {
     let n = a.nrows();
     ensure_dimension("matrix columns (must be square)", n, a.ncols())?;
     ensure_finite(a.iter(), "matrix")?;
+    if n >= COUNTED_ORDER {
+        SOLVES.fetch_add(1, AtomicOrdering::Relaxed);
+    }
     out.clear();
     if n <= MAX_ORDER {
         out.resize(n, Complex64::new(0.0, 0.0));

@@ -93,10 +93,11 @@ pub use continuation::{
 };
 pub use critical::{
     Crossing, CrossingDirection, ScanOptions, ScanResolution, StabilityScan, StabilityVerdict, scan_stability,
+    scan_stability_parallel,
 };
 pub use eigen::{
-    EigenPair, ModeShape, eigenpairs, eigenvalue_order, eigenvalues, eigenvalues_fixed, eigenvector, mode_shape,
-    spectral_abscissa,
+    COUNTED_ORDER, EigenPair, ModeShape, eigenpairs, eigenvalue_order, eigenvalue_solves, eigenvalues,
+    eigenvalues_fixed, eigenvector, mode_shape, spectral_abscissa,
 };
 pub use error::{NumericError, Result};
 pub use floquet::{FloquetMultipliers, floquet_multipliers};
@@ -105,7 +106,7 @@ pub use flow::{
     simulate,
 };
 pub use integrate::{Dopri5Options, Trajectory, dopri5, linear, rk4};
-pub use locus::{RootLocus, damping_factor, root_locus};
+pub use locus::{RootLocus, damping_factor, root_locus, root_locus_parallel};
 pub use modal::{
     MinimumDamping, ModalPoint, ModalSweep, SpeedDependentSystem, ThresholdCrossing, body_shares, damping_ratio,
     modal_sweep,

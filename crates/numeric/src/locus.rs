@@ -3,6 +3,7 @@
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 use crate::eigen::{eigenvalue_order, eigenvalues_into};
 use crate::error::{NumericError, Result, ensure_dimension, ensure_finite};
@@ -46,6 +47,68 @@ pub fn root_locus<F>(mut family: F, params: &[f64]) -> Result<RootLocus>
 where
     F: FnMut(f64) -> Result<DMatrix<f64>>,
 {
+    track_branches(params, |k, order, values| spectrum_at(&mut family, params[k], order, values))
+}
+
+/// [`root_locus`] with the eigenvalues solved on all of rayon's threads when `A(p)` is of order
+/// [`PARALLEL_ORDER`] or more (below it, serially): the same result, bit for bit, since every
+/// spectrum is computed alone and the branches are matched afterwards in sweep order.
+///
+/// # Errors
+/// As [`root_locus`] (the error of the first failing parameter value).
+pub fn root_locus_parallel<F>(family: F, params: &[f64]) -> Result<RootLocus>
+where
+    F: Fn(f64) -> Result<DMatrix<f64>> + Sync,
+{
+    // The spectra from the second parameter value on, last first.
+    let mut solved: Vec<Result<Vec<Complex64>>> = Vec::new();
+    track_branches(params, |k, order, values| match order {
+        Some(n) if n >= PARALLEL_ORDER => {
+            if solved.is_empty() {
+                solved = params[k..]
+                    .par_iter()
+                    .map(|&p| {
+                        let mut values = Vec::new();
+                        spectrum_at(&mut &family, p, order, &mut values).map(|()| values)
+                    })
+                    .collect();
+                solved.reverse();
+            }
+            *values = solved.pop().ok_or(NumericError::InvalidArgument {
+                what: "root-locus parameter list",
+                reason: "was swept past its end",
+            })??;
+            Ok(())
+        }
+        _ => spectrum_at(&mut &family, params[k], order, values),
+    })
+}
+
+/// Order of `A(p)` from which [`root_locus_parallel`] and the parallel scan solve on all cores: a
+/// solve of order 16 costs about 10 µs, well above the few microseconds rayon needs to hand a task
+/// to another thread; the paper's 4 × 4 and 8 × 8 solves stay serial.
+pub(crate) const PARALLEL_ORDER: usize = 16;
+
+/// The unsorted eigenvalues of `A(p)` into `values`, after checking that its order is `order` (the
+/// first matrix's) when that is known.
+fn spectrum_at<F>(family: &mut F, p: f64, order: Option<usize>, values: &mut Vec<Complex64>) -> Result<()>
+where
+    F: FnMut(f64) -> Result<DMatrix<f64>>,
+{
+    let a = family(p)?;
+    if let Some(n) = order {
+        ensure_dimension("family matrix A(p) size", n, a.nrows())?;
+    }
+    eigenvalues_into(&a, values)
+}
+
+/// The branches of a sweep over `params` from `spectrum(k, order, values)`, which puts the unsorted
+/// eigenvalues at `params[k]` into `values` (the order of the first matrix given from `k = 1` on);
+/// called for `k = 0, 1, …` in turn.
+fn track_branches(
+    params: &[f64],
+    mut spectrum: impl FnMut(usize, Option<usize>, &mut Vec<Complex64>) -> Result<()>,
+) -> Result<RootLocus> {
     ensure_finite(params.iter(), "root-locus parameter list")?;
     let increasing = params.windows(2).all(|w| w[0] < w[1]);
     let decreasing = params.windows(2).all(|w| w[0] > w[1]);
@@ -60,8 +123,7 @@ where
     };
 
     let mut values = Vec::new();
-    let a = family(first)?;
-    eigenvalues_into(&a, &mut values)?;
+    spectrum(0, None, &mut values)?;
     values.sort_unstable_by(eigenvalue_order);
     let n = values.len();
     let mut branches: Vec<Vec<(f64, Complex64)>> = values
@@ -78,9 +140,7 @@ where
     let mut last = values.clone();
     let mut before = values.clone();
     for (k, &p) in params.iter().enumerate().skip(1) {
-        let a = family(p)?;
-        ensure_dimension("family matrix A(p) size", n, a.nrows())?;
-        eigenvalues_into(&a, &mut values)?;
+        spectrum(k, Some(n), &mut values)?;
         let previous = (k >= 2).then(|| (params[k - 2], before.as_slice()));
         predict(previous, params[k - 1], &last, p, &mut predicted);
         matcher.reorder(&last, &predicted, &mut values);

@@ -21,10 +21,11 @@
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::eigen::{eigenvalues, eigenvector};
 use crate::error::{NumericError, Result, ensure_dimension};
-use crate::locus::root_locus;
+use crate::locus::root_locus_parallel;
 
 /// A linear system `x' = A(V) x` whose state matrix depends on speed.
 pub trait SpeedDependentSystem {
@@ -125,28 +126,31 @@ fn checked_matrix<S: SpeedDependentSystem + ?Sized>(system: &S, speed: f64) -> R
 }
 
 /// Every mode's eigenvalue, frequency and damping ratio at each of `speeds` (strictly increasing,
-/// finite), branches matched from speed to speed.
+/// finite), branches matched from speed to speed. The eigenvalues are solved on all cores for a
+/// state matrix of order 16 or more ([`root_locus_parallel`]: the same result as one core's).
 ///
 /// # Errors
 /// [`NumericError::InvalidArgument`] for an empty or non-increasing speed list;
 /// [`NumericError::DimensionMismatch`] if a state matrix is not `2n × 2n`;
 /// [`NumericError::NonFinite`] for a non-finite entry.
-pub fn modal_sweep<S: SpeedDependentSystem + ?Sized>(system: &S, speeds: &[f64]) -> Result<ModalSweep> {
+pub fn modal_sweep<S: SpeedDependentSystem + Sync + ?Sized>(system: &S, speeds: &[f64]) -> Result<ModalSweep> {
     if speeds.is_empty() || !speeds.windows(2).all(|w| w[0] < w[1]) {
         return Err(NumericError::InvalidArgument {
             what: "modal sweep speeds",
             reason: "must be a non-empty, strictly increasing list",
         });
     }
-    let mut scales = Vec::with_capacity(speeds.len());
-    let locus = root_locus(
+    // ‖A‖_F at every speed, kept by the (parallel) family as f64 bits at the speed's index.
+    let norms: Vec<AtomicU64> = speeds.iter().map(|_| AtomicU64::new(0)).collect();
+    let locus = root_locus_parallel(
         |v| {
             let a = checked_matrix(system, v)?;
-            scales.push(a.norm());
+            norms[speeds.partition_point(|&s| s < v)].store(a.norm().to_bits(), Ordering::Relaxed);
             Ok(a)
         },
         speeds,
     )?;
+    let scales: Vec<f64> = norms.iter().map(|x| f64::from_bits(x.load(Ordering::Relaxed))).collect();
     let branches = locus
         .branches
         .iter()
@@ -517,7 +521,7 @@ mod tests {
     /// ζ(V) = 0.1 + (V − centre)², counting its state matrices.
     struct DipAt {
         centre: f64,
-        matrices: std::cell::Cell<usize>,
+        matrices: std::sync::atomic::AtomicUsize,
     }
     impl SpeedDependentSystem for DipAt {
         fn coordinate_count(&self) -> usize {
@@ -527,7 +531,7 @@ mod tests {
             ("q".into(), "body".into())
         }
         fn state_matrix(&self, v: f64) -> DMatrix<f64> {
-            self.matrices.set(self.matrices.get() + 1);
+            self.matrices.fetch_add(1, Ordering::Relaxed);
             let z = 0.1 + (v - self.centre).powi(2);
             DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, -2.0 * z])
         }
@@ -544,16 +548,16 @@ mod tests {
         for (centre, at, evaluations) in
             [(1.05, 1.0, Some(1)), (-0.05, 0.0, Some(1)), (0.98, 0.98, None), (0.02, 0.02, None)]
         {
-            let system = DipAt { centre, matrices: std::cell::Cell::new(0) };
+            let system = DipAt { centre, matrices: std::sync::atomic::AtomicUsize::new(0) };
             let sweep = modal_sweep(&system, &speeds).unwrap();
-            system.matrices.set(0);
+            system.matrices.store(0, Ordering::Relaxed);
             let m = sweep.minimum_damping(&system).unwrap().unwrap();
             let expected = 0.1 + (at - centre).powi(2);
             assert!((m.speed - at).abs() <= 1e-6, "centre {centre}: minimum at {} for {at}", m.speed);
             assert!((m.damping_ratio - expected).abs() <= 1e-12, "centre {centre}: {} for {expected}", m.damping_ratio);
             match evaluations {
-                Some(n) => assert_eq!(system.matrices.get(), n, "centre {centre}"),
-                None => assert!(system.matrices.get() > 3, "centre {centre}: not refined"),
+                Some(n) => assert_eq!(system.matrices.load(Ordering::Relaxed), n, "centre {centre}"),
+                None => assert!(system.matrices.load(Ordering::Relaxed) > 3, "centre {centre}: not refined"),
             }
         }
     }

@@ -270,9 +270,10 @@ const MAX_LN_SPEED_STEP: f64 = 0.1;
 /// (file units), scanned in `ln V` as [`crate::stability::critical_speed_from_eigenvalues`], on an
 /// initial grid no coarser than [`MAX_LN_SPEED_STEP`], sampled upwards only until the first loss of
 /// stability is bracketed ([`numeric::ScanOptions::stop_at_first_loss`]: the same crossing as a scan
-/// of the whole interval, with the grid above it left out).
+/// of the whole interval, with the grid above it left out). The grid is solved on all cores
+/// ([`numeric::scan_stability_parallel`], the same result as on one).
 pub fn critical_speed_from_eigenvalues(
-    system: &impl SpeedDependentSystem,
+    system: &(impl SpeedDependentSystem + Sync),
     lower: f64,
     upper: f64,
 ) -> Result<Option<numeric::Crossing>, ModelError> {
@@ -290,7 +291,7 @@ pub fn critical_speed_from_eigenvalues(
         stop_at_first_loss: true,
         ..defaults
     };
-    let scan = numeric::scan_stability(family, lower.ln(), upper.ln(), &options)
+    let scan = numeric::scan_stability_parallel(family, lower.ln(), upper.ln(), &options)
         .map_err(|e| ModelError::Form(format!("eigenvalue scan: {e}")))?;
     Ok(scan.critical().cloned().map(|mut c| {
         c.parameter = c.parameter.exp();
