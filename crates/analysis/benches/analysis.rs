@@ -38,6 +38,24 @@ fn bench(c: &mut Criterion) {
     c.bench_function("analysis of one bogie vehicle (eigenvalues, modes, no sensitivities)", |b| {
         b.iter(|| assembly.analyze_eigenvalues(&coach, &eigen_only).expect("analysis").critical_speed_eigen)
     });
+    // As `--sweep` runs its points (on all cores), each analysis solving on all cores inside: rayon's
+    // work stealing nests them; this shows what the nesting costs against the single analysis.
+    let coaches: Vec<Vehicle> = (0..8)
+        .map(|i| {
+            let text = std::fs::read_to_string(root().join("vehicles/passenger-coach.toml")).expect("coach file");
+            let text = text.replace("reference_speed = 30.0", &format!("reference_speed = {}", 30.0 + i as f64));
+            Vehicle::from_toml_str(&text, "sweep point").expect("valid")
+        })
+        .collect();
+    c.bench_function("8 bogie vehicles in parallel, as --sweep runs them (eigenvalues, modes)", |b| {
+        b.iter(|| {
+            use rayon::prelude::*;
+            coaches
+                .par_iter()
+                .map(|v| assembly.analyze_eigenvalues(v, &eigen_only).expect("analysis").critical_speed_eigen)
+                .collect::<Vec<_>>()
+        })
+    });
 }
 
 /// Private so that the function `criterion_group!` generates needs no docs.

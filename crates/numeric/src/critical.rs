@@ -621,8 +621,20 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
         let model = |b: usize| stencil.model(&self.branch_heights(i, *start, b, swap));
         let (g_left, g_right) = (self.samples[i].abscissa, self.samples[i + 1].abscissa);
         match (unstable(g_left), unstable(g_right)) {
-            // Stable at both ends: does any branch's upper model reach zero?
-            (false, false) => (0..branches).any(|b| unstable(model(b).upper_max())),
+            // Stable at both ends: does any branch's upper model reach zero? Most branches are
+            // far below zero for their change over the stencil, which a bound on the model
+            // settles without the model's extrema.
+            (false, false) => {
+                let overshoot = upper_overshoot(stencil);
+                (0..branches).any(|b| {
+                    let y = self.branch_heights(i, *start, b, swap);
+                    if upper_stays_negative(&y, overshoot) {
+                        debug_assert!(!unstable(stencil.model(&y).upper_max()), "bound {y:?} {overshoot}");
+                        return false;
+                    }
+                    unstable(stencil.model(&y).upper_max())
+                })
+            }
             // Unstable at both ends: is there a point where every branch's
             // lower model is negative? Usually one branch stays clearly
             // positive and settles it at once. Otherwise: the envelope
@@ -732,6 +744,31 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
         let guess = left.p + u * (right.p - left.p);
         (guess > left.p && guess < right.p).then_some(guess)
     }
+}
+
+/// `L`: how far above its largest node value a branch's widened upper model `max(2P₃ − Q, Q)`
+/// (`interpolation::BranchModel`) can rise on the stencil's interval, per unit of the spread of the
+/// node values. Each piece is `Σ_k y_k b_k(u)` with weights `b_k` (the models of the unit vectors)
+/// summing to 1, so it is `y_max + Σ_k (y_k − y_max) b_k(u) ≤ y_max + (y_max − y_min) Σ_k max_u (−b_k(u))⁺`;
+/// `L` is the larger of the two sums.
+fn upper_overshoot(stencil: &LocalStencil) -> f64 {
+    let unit = |k: usize| -> [f64; 4] { std::array::from_fn(|j| if j == k { 1.0 } else { 0.0 }) };
+    let (mut reflected, mut quadratic) = (0.0, 0.0);
+    for k in 0..4 {
+        let m = stencil.model(&unit(k));
+        reflected += (-m.reflected.range_on_unit().0).max(0.0);
+        quadratic += (-m.quadratic.range_on_unit().0).max(0.0);
+    }
+    f64::max(reflected, quadratic)
+}
+
+/// Whether the widened upper model of node values `y` stays below zero on the interval by the bound
+/// of [`upper_overshoot`] `overshoot`, with a margin of `10⁻⁶ max |y|` (far above the rounding of the
+/// model's coefficients, so that the model's computed maximum is negative too).
+fn upper_stays_negative(y: &[f64; 4], overshoot: f64) -> bool {
+    let (low, high) = y.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    let size = low.abs().max(high.abs());
+    high + (high - low) * overshoot + 1e-6 * size * (1.0 + overshoot) < 0.0
 }
 
 /// Branch pairs `(b, c)`, `b < c`, that matching `previous → matched`
@@ -975,6 +1012,55 @@ mod tests {
         assert_eq!(whole.verdict(), StabilityVerdict::UnstableAtLowerEnd);
         assert_eq!(first.verdict(), StabilityVerdict::UnstableAtLowerEnd);
         assert_eq!(first.evaluations, 1);
+    }
+
+    /// The bound that spares most branches their model's extrema holds: on stencils of equal and of
+    /// refined (unequal) nodes, for node values of every sign pattern, wherever it says "stays
+    /// negative" the upper model, evaluated on a fine grid of the interval and by its exact maximum,
+    /// is negative; and it is not vacuous (it decides most of the far-negative cases).
+    #[test]
+    fn the_negative_upper_model_bound_holds() {
+        let mut state: u64 = 0x2545_F491_4F6C_DD1D;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let stencils = [
+            ([-1.0, 0.0, 1.0, 2.0], 0.0, 1.0),
+            ([0.0, 1.0, 2.0, 3.0], 0.0, 1.0),
+            ([-2.0, -1.0, 0.0, 1.0], 0.0, 1.0),
+            ([-1.0, 0.0, 0.5, 2.0], 0.0, 0.5),
+            ([-0.25, 0.0, 0.125, 1.0], 0.0, 0.125),
+        ];
+        let mut decided = 0;
+        for (nodes, left, right) in stencils {
+            let stencil = LocalStencil::new(nodes, left, right);
+            let overshoot = upper_overshoot(&stencil);
+            assert!(overshoot > 0.0 && overshoot < 10.0, "{overshoot}");
+            for _ in 0..4000 {
+                let centre = -10.0 * next();
+                let y: [f64; 4] = std::array::from_fn(|_| centre + 4.0 * (next() - 0.5) * next().powi(3));
+                if !upper_stays_negative(&y, overshoot) {
+                    continue;
+                }
+                decided += 1;
+                let model = stencil.model(&y);
+                assert!(model.upper_max() < 0.0, "{y:?} on {nodes:?}");
+                for k in 0..=200 {
+                    let u = k as f64 / 200.0;
+                    let upper = model.reflected.eval(u).max(model.quadratic.eval(u));
+                    assert!(upper < 0.0, "{y:?} on {nodes:?} at u = {u}");
+                }
+            }
+        }
+        assert!(decided > 10_000, "{decided} of 20,000 decided by the bound");
+        // Closed form for the middle interval of nodes −1, 0, 1, 2: the quadratic drops node 2, and of
+        // `2P₃ − Q`'s weights only `2ℓ₀ = −u(u−1)(u−2)/3` (least −2/(9√3)) and
+        // `2ℓ₃ − m₃ = u(u−1)(2u−1)/6` (least −1/(36√3)) dip below zero: L = 1/(4√3), above Q's 1/8.
+        let equal = upper_overshoot(&LocalStencil::new([-1.0, 0.0, 1.0, 2.0], 0.0, 1.0));
+        assert!((equal - 1.0 / (4.0 * 3f64.sqrt())).abs() < 1e-15, "{equal}");
     }
 
     /// A dense 16 × 16 family (order [`PARALLEL_ORDER`], so the parallel scan solves its grid on all
