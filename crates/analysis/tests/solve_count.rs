@@ -13,8 +13,7 @@ use std::path::PathBuf;
 /// The scan's samples, the 60 speeds of the modal table, and one probe of the least damping ratio at
 /// the end of the range, counted separately: `numeric::scan_stability` (serial) with the options of
 /// `raildyn::system::critical_speed_from_eigenvalues` reports its own evaluations, the modal table is
-/// one solve per listed speed, and what is left is the least damping ratio's probe and the
-/// `--min-damping` search.
+/// one solve per listed speed, and what is left is the least damping ratio's probe.
 #[test]
 fn the_bogie_vehicle_analysis_solves_each_speed_once_and_the_same_on_any_number_of_threads() {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/passenger-coach.toml");
@@ -58,8 +57,9 @@ fn the_bogie_vehicle_analysis_solves_each_speed_once_and_the_same_on_any_number_
         scan.evaluations,
         solves_one - scan.evaluations - modal
     );
-    // The least damping ratio at the end of the range costs one probe; the coach's damping ratio
-    // falls below 5 % already at ... (see below) — whatever the threshold search costs is counted here.
-    assert!(solves_one >= scan.evaluations + modal + 1, "{solves_one}");
-    assert!(solves_two <= solves_one + 1, "two threads solve at most one grid sample more: {solves_two}");
+    // The least damping ratio at the end of the range costs one probe (numeric::modal), the
+    // `--min-damping` speed nothing more here; the parallel scan solves fewer than 4 × threads grid
+    // samples past its stop that it does not use.
+    assert_eq!(solves_one, scan.evaluations + modal + 1, "one thread");
+    assert!(solves_two >= solves_one && solves_two < solves_one + 8, "two threads: {solves_two}");
 }

@@ -212,11 +212,11 @@ where
 }
 
 /// [`scan_stability`] with the initial grid solved on all of rayon's threads when `A(p)` is of
-/// order 16 or more (below it, serially): the grid is taken from the low end in chunks of one
-/// sample per thread, each chunk's eigenvalues solved in parallel and then matched in grid order,
-/// so that every sample, the refinement and the crossings are those of [`scan_stability`], bit for
-/// bit. With [`ScanOptions::stop_at_first_loss`] the samples of the last chunk past the stop (at
-/// most one fewer than the threads) are solved and not used; they count in
+/// order 16 or more (below it, serially): the grid is taken from the low end in chunks of two
+/// samples per thread, each chunk's eigenvalues solved in parallel while the chunk before it is
+/// matched in grid order, so that every sample, the refinement and the crossings are those of
+/// [`scan_stability`], bit for bit. With [`ScanOptions::stop_at_first_loss`] the samples solved past
+/// the stop (fewer than two chunks, `4 × threads`) are not used; they count in
 /// [`StabilityScan::evaluations`]. The refinement and the root finder are serial.
 ///
 /// # Errors
@@ -232,7 +232,7 @@ where
 }
 
 /// The spectra of the initial grid at a list of points, in order (the parallel scan's).
-type GridSolver<'a> = &'a dyn Fn(&[f64]) -> Vec<Result<GridSpectrum>>;
+type GridSolver<'a> = &'a (dyn Fn(&[f64]) -> Vec<Result<GridSpectrum>> + Sync);
 
 /// `A(p)`'s order, and its unsorted eigenvalues or the error finiteness or the solver gave.
 type GridSpectrum = (usize, Result<Vec<Complex64>>);
@@ -443,7 +443,8 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
     /// first sample if it is unstable.
     ///
     /// With a `solver`, once the first sample shows `A(p)` to be of order [`PARALLEL_ORDER`] or
-    /// more, the samples are solved by it in chunks of one per rayon thread and taken in order.
+    /// more, the rest is solved by it in chunks of two samples per rayon thread, each chunk while
+    /// the one before it is matched (a pipeline), and taken in grid order.
     fn initial_grid(
         &mut self,
         lower: f64,
@@ -455,60 +456,89 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
         let spacing = (upper - lower) / intervals as f64;
         let point = |k: usize| if k == intervals { upper } else { lower + k as f64 * spacing };
         let mut stop_after: Option<usize> = None;
-        // Solved samples not yet taken, the next one last.
-        let mut solved: Vec<Result<GridSpectrum>> = Vec::new();
-        let chunk = rayon::current_num_threads().max(1);
-        for k in 0..=intervals {
-            if stop_after.is_some_and(|last| k > last) {
-                break;
+        let values = self.evaluator.spectrum(point(0))?;
+        self.take_grid_sample(0, point(0), values, stop_at_first_loss, &mut stop_after);
+        let parallel = solver.filter(|_| self.evaluator.order.is_some_and(|n| n >= PARALLEL_ORDER));
+        let Some(solve) = parallel else {
+            for k in 1..=intervals {
+                if stop_after.is_some_and(|last| k > last) {
+                    break;
+                }
+                let values = self.evaluator.spectrum(point(k))?;
+                self.take_grid_sample(k, point(k), values, stop_at_first_loss, &mut stop_after);
             }
-            let p = point(k);
-            let parallel = solver.filter(|_| self.evaluator.order.is_some_and(|n| n >= PARALLEL_ORDER));
-            let mut values = match parallel {
-                Some(solve) => {
-                    if solved.is_empty() {
-                        let end = (k + chunk).min(intervals + 1).min(stop_after.map_or(usize::MAX, |last| last + 1));
-                        let points: Vec<f64> = (k..end).map(point).collect();
-                        solved = solve(&points);
-                        solved.reverse();
+            return Ok(());
+        };
+        let chunk = 2 * rayon::current_num_threads().max(1);
+        // The grid indices still to sample: up to the stop once it is known.
+        let end = |stop_after: Option<usize>| stop_after.map_or(intervals, |last| last.min(intervals)) + 1;
+        let solve_range = |from: usize, to: usize| solve(&(from..to).map(point).collect::<Vec<f64>>());
+        let mut from = 1;
+        let mut to = (from + chunk).min(end(stop_after));
+        let mut current = if from < to { solve_range(from, to) } else { Vec::new() };
+        while !current.is_empty() {
+            let (next_from, next_to) = (to, (to + chunk).min(end(stop_after)));
+            let mut next = Vec::new();
+            let mut unused = 0;
+            let taken = rayon::in_place_scope(|scope| -> Result<()> {
+                if next_from < next_to {
+                    let next = &mut next;
+                    scope.spawn(move |_| *next = solve_range(next_from, next_to));
+                }
+                let mut solved = current.drain(..);
+                for k in from..to {
+                    if stop_after.is_some_and(|last| k > last) {
+                        break;
                     }
-                    let next = solved.pop().ok_or(NumericError::InvalidArgument {
-                        what: "initial grid",
-                        reason: "was solved past its end",
-                    })?;
-                    self.evaluator.accept(next)?
+                    let Some(result) = solved.next() else { break };
+                    let values = self.evaluator.accept(result)?;
+                    self.take_grid_sample(k, point(k), values, stop_at_first_loss, &mut stop_after);
                 }
-                None => self.evaluator.spectrum(p)?,
-            };
-            let ambiguous = match self.samples.len() {
-                0 => {
-                    values.sort_unstable_by(eigenvalue_order);
-                    Vec::new()
-                }
-                len => self.continue_branches(len - 1, p, &mut values),
-            };
-            let abscissa = spectral_abscissa(&values);
-            self.samples.push(Sample {
-                p,
-                values,
-                abscissa,
-                depth: 0,
-                unresolved: false,
-                ambiguous_from_left: ambiguous,
+                unused = solved.len();
+                Ok(())
             });
-            if stop_at_first_loss && stop_after.is_none() {
-                let unstable_now = unstable(abscissa);
-                if k == 0 && unstable_now {
-                    // Unstable at the lower end: there is no critical speed to find.
-                    stop_after = Some(0);
-                } else if k > 0 && unstable_now && !unstable(self.samples[k - 1].abscissa) {
-                    stop_after = Some((k + FIRST_LOSS_MARGIN).max(3));
-                }
+            // Solved past the stop (or an error) and not used, but solved.
+            self.evaluator.evaluations += unused;
+            if let Err(e) = taken {
+                return Err(e);
+            }
+            let stop = end(stop_after);
+            let useful = next_to.min(stop).saturating_sub(next_from);
+            self.evaluator.evaluations += next.len() - useful.min(next.len());
+            next.truncate(useful);
+            (from, to, current) = (next_from, next_from + next.len(), next);
+        }
+        Ok(())
+    }
+
+    /// Appends grid sample `k` at `p` with its (unsorted) eigenvalues, continuing the branches, and
+    /// notes where the grid can stop (see [`Self::initial_grid`]).
+    fn take_grid_sample(
+        &mut self,
+        k: usize,
+        p: f64,
+        mut values: Vec<Complex64>,
+        stop_at_first_loss: bool,
+        stop_after: &mut Option<usize>,
+    ) {
+        let ambiguous = match self.samples.len() {
+            0 => {
+                values.sort_unstable_by(eigenvalue_order);
+                Vec::new()
+            }
+            len => self.continue_branches(len - 1, p, &mut values),
+        };
+        let abscissa = spectral_abscissa(&values);
+        self.samples.push(Sample { p, values, abscissa, depth: 0, unresolved: false, ambiguous_from_left: ambiguous });
+        if stop_at_first_loss && stop_after.is_none() {
+            let unstable_now = unstable(abscissa);
+            if k == 0 && unstable_now {
+                // Unstable at the lower end: there is no critical speed to find.
+                *stop_after = Some(0);
+            } else if k > 0 && unstable_now && !unstable(self.samples[k - 1].abscissa) {
+                *stop_after = Some((k + FIRST_LOSS_MARGIN).max(3));
             }
         }
-        // Solved past the stop and not used, but solved.
-        self.evaluator.evaluations += solved.len();
-        Ok(())
     }
 
     /// Reorders `values` (eigenvalues at `p`) to continue the branches of
@@ -1091,8 +1121,9 @@ mod tests {
     }
 
     /// The parallel scan is the serial scan, bit for bit, on any number of threads: every sample,
-    /// every crossing (π/6 from the closed form), the resolution; it solves at most `threads − 1`
-    /// samples more, past the stop. Likewise the parallel root locus.
+    /// every crossing (π/6 from the closed form), the resolution; it solves fewer than
+    /// `4 × threads` samples more, past the stop, and none more without the stop. Likewise the
+    /// parallel root locus.
     #[test]
     fn the_parallel_scan_and_locus_are_the_serial_ones_bit_for_bit() {
         let family = dense_family();
@@ -1108,7 +1139,7 @@ mod tests {
                 assert_eq!(parallel.resolution, serial.resolution, "{threads} threads");
                 assert_eq!(parallel.abscissa_at_upper.to_bits(), serial.abscissa_at_upper.to_bits());
                 let extra = parallel.evaluations - serial.evaluations;
-                assert!(extra < threads.max(1), "{threads} threads: {extra} more evaluations");
+                assert!(extra < 4 * threads, "{threads} threads: {extra} more evaluations");
                 if !stop_at_first_loss {
                     assert_eq!(extra, 0, "the whole grid is used");
                 }

@@ -47,12 +47,21 @@ pub fn root_locus<F>(mut family: F, params: &[f64]) -> Result<RootLocus>
 where
     F: FnMut(f64) -> Result<DMatrix<f64>>,
 {
-    track_branches(params, |k, order, values| spectrum_at(&mut family, params[k], order, values))
+    let Some(mut tracker) = Tracker::start(params, &mut family)? else {
+        return Ok(RootLocus { branches: Vec::new() });
+    };
+    let mut values = Vec::with_capacity(tracker.order());
+    for k in 1..params.len() {
+        spectrum_at(&mut family, params[k], Some(tracker.order()), &mut values)?;
+        tracker.push(k, &mut values);
+    }
+    Ok(tracker.finish())
 }
 
 /// [`root_locus`] with the eigenvalues solved on all of rayon's threads when `A(p)` is of order
-/// [`PARALLEL_ORDER`] or more (below it, serially): the same result, bit for bit, since every
-/// spectrum is computed alone and the branches are matched afterwards in sweep order.
+/// [`PARALLEL_ORDER`] or more (below it, serially): in chunks of two parameter values per thread,
+/// each chunk solved while the one before it is matched (a pipeline). The same result, bit for bit,
+/// since every spectrum is computed alone and the branches are matched in sweep order.
 ///
 /// # Errors
 /// As [`root_locus`] (the error of the first failing parameter value).
@@ -60,28 +69,46 @@ pub fn root_locus_parallel<F>(family: F, params: &[f64]) -> Result<RootLocus>
 where
     F: Fn(f64) -> Result<DMatrix<f64>> + Sync,
 {
-    // The spectra from the second parameter value on, last first.
-    let mut solved: Vec<Result<Vec<Complex64>>> = Vec::new();
-    track_branches(params, |k, order, values| match order {
-        Some(n) if n >= PARALLEL_ORDER => {
-            if solved.is_empty() {
-                solved = params[k..]
-                    .par_iter()
-                    .map(|&p| {
-                        let mut values = Vec::new();
-                        spectrum_at(&mut &family, p, order, &mut values).map(|()| values)
-                    })
-                    .collect();
-                solved.reverse();
-            }
-            *values = solved.pop().ok_or(NumericError::InvalidArgument {
-                what: "root-locus parameter list",
-                reason: "was swept past its end",
-            })??;
-            Ok(())
+    let Some(mut tracker) = Tracker::start(params, &mut &family)? else {
+        return Ok(RootLocus { branches: Vec::new() });
+    };
+    let order = tracker.order();
+    if order < PARALLEL_ORDER {
+        let mut values = Vec::with_capacity(order);
+        for k in 1..params.len() {
+            spectrum_at(&mut &family, params[k], Some(order), &mut values)?;
+            tracker.push(k, &mut values);
         }
-        _ => spectrum_at(&mut &family, params[k], order, values),
-    })
+        return Ok(tracker.finish());
+    }
+    let chunk = 2 * rayon::current_num_threads().max(1);
+    let solve = |from: usize, to: usize| -> Vec<Result<Vec<Complex64>>> {
+        params[from..to]
+            .par_iter()
+            .map(|&p| {
+                let mut values = Vec::with_capacity(order);
+                spectrum_at(&mut &family, p, Some(order), &mut values).map(|()| values)
+            })
+            .collect()
+    };
+    let (mut from, mut to) = (1, (1 + chunk).min(params.len()));
+    let mut current = solve(from, to);
+    while from < to {
+        let next_to = (to + chunk).min(params.len());
+        let mut next = Vec::new();
+        rayon::in_place_scope(|scope| -> Result<()> {
+            if to < next_to {
+                let next = &mut next;
+                scope.spawn(move |_| *next = solve(to, next_to));
+            }
+            for (k, values) in (from..to).zip(current.drain(..)) {
+                tracker.push(k, &mut values?);
+            }
+            Ok(())
+        })?;
+        (from, to, current) = (to, next_to, next);
+    }
+    Ok(tracker.finish())
 }
 
 /// Order of `A(p)` from which [`root_locus_parallel`] and the parallel scan solve on all cores: a
@@ -102,55 +129,75 @@ where
     eigenvalues_into(&a, values)
 }
 
-/// The branches of a sweep over `params` from `spectrum(k, order, values)`, which puts the unsorted
-/// eigenvalues at `params[k]` into `values` (the order of the first matrix given from `k = 1` on);
-/// called for `k = 0, 1, …` in turn.
-fn track_branches(
-    params: &[f64],
-    mut spectrum: impl FnMut(usize, Option<usize>, &mut Vec<Complex64>) -> Result<()>,
-) -> Result<RootLocus> {
-    ensure_finite(params.iter(), "root-locus parameter list")?;
-    let increasing = params.windows(2).all(|w| w[0] < w[1]);
-    let decreasing = params.windows(2).all(|w| w[0] > w[1]);
-    if !(increasing || decreasing) {
-        return Err(NumericError::InvalidArgument {
-            what: "root-locus parameter list",
-            reason: "must be strictly increasing or strictly decreasing",
-        });
+/// The branches of a sweep, built one parameter value at a time.
+struct Tracker<'p> {
+    params: &'p [f64],
+    branches: Vec<Vec<(f64, Complex64)>>,
+    matcher: BranchMatcher,
+    predicted: Vec<Complex64>,
+    last: Vec<Complex64>,
+    before: Vec<Complex64>,
+}
+
+impl<'p> Tracker<'p> {
+    /// Checks `params` and starts the branches at the first one (numbered by [`eigenvalue_order`]);
+    /// `None` for an empty sweep.
+    fn start<F>(params: &'p [f64], family: &mut F) -> Result<Option<Tracker<'p>>>
+    where
+        F: FnMut(f64) -> Result<DMatrix<f64>>,
+    {
+        ensure_finite(params.iter(), "root-locus parameter list")?;
+        let increasing = params.windows(2).all(|w| w[0] < w[1]);
+        let decreasing = params.windows(2).all(|w| w[0] > w[1]);
+        if !(increasing || decreasing) {
+            return Err(NumericError::InvalidArgument {
+                what: "root-locus parameter list",
+                reason: "must be strictly increasing or strictly decreasing",
+            });
+        }
+        let Some(&first) = params.first() else { return Ok(None) };
+        let mut values = Vec::new();
+        spectrum_at(family, first, None, &mut values)?;
+        values.sort_unstable_by(eigenvalue_order);
+        let branches = values
+            .iter()
+            .map(|&z| {
+                let mut branch = Vec::with_capacity(params.len());
+                branch.push((first, z));
+                branch
+            })
+            .collect();
+        Ok(Some(Tracker {
+            params,
+            branches,
+            matcher: BranchMatcher::default(),
+            predicted: Vec::with_capacity(values.len()),
+            last: values.clone(),
+            before: values,
+        }))
     }
-    let Some(&first) = params.first() else {
-        return Ok(RootLocus { branches: Vec::new() });
-    };
 
-    let mut values = Vec::new();
-    spectrum(0, None, &mut values)?;
-    values.sort_unstable_by(eigenvalue_order);
-    let n = values.len();
-    let mut branches: Vec<Vec<(f64, Complex64)>> = values
-        .iter()
-        .map(|&z| {
-            let mut branch = Vec::with_capacity(params.len());
-            branch.push((first, z));
-            branch
-        })
-        .collect();
+    /// The order of `A(p)` (that of the first matrix).
+    fn order(&self) -> usize {
+        self.last.len()
+    }
 
-    let mut matcher = BranchMatcher::default();
-    let mut predicted = Vec::with_capacity(n);
-    let mut last = values.clone();
-    let mut before = values.clone();
-    for (k, &p) in params.iter().enumerate().skip(1) {
-        spectrum(k, Some(n), &mut values)?;
-        let previous = (k >= 2).then(|| (params[k - 2], before.as_slice()));
-        predict(previous, params[k - 1], &last, p, &mut predicted);
-        matcher.reorder(&last, &predicted, &mut values);
-        for (branch, &z) in branches.iter_mut().zip(&values) {
+    /// Continues the branches into the eigenvalues `values` at `params[k]`, `k` following the last.
+    fn push(&mut self, k: usize, values: &mut [Complex64]) {
+        let p = self.params[k];
+        let previous = (k >= 2).then(|| (self.params[k - 2], self.before.as_slice()));
+        predict(previous, self.params[k - 1], &self.last, p, &mut self.predicted);
+        self.matcher.reorder(&self.last, &self.predicted, values);
+        for (branch, &z) in self.branches.iter_mut().zip(values.iter()) {
             branch.push((p, z));
         }
-        std::mem::swap(&mut before, &mut last);
-        last.copy_from_slice(&values);
+        std::mem::swap(&mut self.before, &mut self.last);
+        self.last.copy_from_slice(values);
     }
-    Ok(RootLocus { branches })
+
+    fn finish(self) -> RootLocus {
+        RootLocus { branches: self.branches }
+    }
 }
 
 /// Damping factor `ζ* = −Re λ / |Im λ|` of an oscillatory root (`Im λ ≠ 0`);
