@@ -499,9 +499,7 @@ impl<F: FnMut(f64) -> Result<DMatrix<f64>>> Scanner<F> {
             });
             // Solved past the stop (or an error) and not used, but solved.
             self.evaluator.evaluations += unused;
-            if let Err(e) = taken {
-                return Err(e);
-            }
+            taken?;
             let stop = end(stop_after);
             let useful = next_to.min(stop).saturating_sub(next_from);
             self.evaluator.evaluations += next.len() - useful.min(next.len());

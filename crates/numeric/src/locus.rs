@@ -51,8 +51,8 @@ where
         return Ok(RootLocus { branches: Vec::new() });
     };
     let mut values = Vec::with_capacity(tracker.order());
-    for k in 1..params.len() {
-        spectrum_at(&mut family, params[k], Some(tracker.order()), &mut values)?;
+    for (k, &p) in params.iter().enumerate().skip(1) {
+        spectrum_at(&mut family, p, Some(tracker.order()), &mut values)?;
         tracker.push(k, &mut values);
     }
     Ok(tracker.finish())
@@ -75,8 +75,8 @@ where
     let order = tracker.order();
     if order < PARALLEL_ORDER {
         let mut values = Vec::with_capacity(order);
-        for k in 1..params.len() {
-            spectrum_at(&mut &family, params[k], Some(order), &mut values)?;
+        for (k, &p) in params.iter().enumerate().skip(1) {
+            spectrum_at(&mut &family, p, Some(order), &mut values)?;
             tracker.push(k, &mut values);
         }
         return Ok(tracker.finish());
