@@ -58,8 +58,8 @@ where
     Ok(tracker.finish())
 }
 
-/// [`root_locus`] with the eigenvalues solved on all of rayon's threads when `A(p)` is of order
-/// [`PARALLEL_ORDER`] or more (below it, serially): in chunks of two parameter values per thread,
+/// [`root_locus`] with the eigenvalues solved on all of rayon's threads when `A(p)` is of order 16
+/// or more (below it, serially): in chunks of two parameter values per thread,
 /// each chunk solved while the one before it is matched (a pipeline). The same result, bit for bit,
 /// since every spectrum is computed alone and the branches are matched in sweep order.
 ///
