@@ -188,3 +188,28 @@ fn density_is_the_fraction_of_nonzero_entries() {
     assert_eq!(factorial_diagonal(4).density(), 0.25);
     assert_eq!(Matrix::<Rational>::zeros(0, 0).density(), 0.0);
 }
+
+#[test]
+fn last_hurwitz_minor_of_a_quadratic_is_its_middle_coefficient() {
+    // For c₂s² + c₁s + c₀ the Hurwitz matrix is [[c₁, 0], [c₂, c₀]] and its last minor below the
+    // full one is Δ₁ = c₁ (by hand), whatever c₀ and c₂ are.
+    let c1 = [3_i128, -2, 1];
+    let got = last_hurwitz_minor(&[int_poly(&[5]), int_poly(&c1), int_poly(&[7])]);
+    assert_eq!(got, int_poly(&c1), "Δ₁ = c₁");
+}
+
+#[test]
+fn last_hurwitz_minor_where_the_routh_pivot_vanishes_is_the_closed_form() {
+    // f(s) = (1 + w)s³ + w s² + (3 + 5w)s + (2 + w). At w = 0 the coefficient of s² (the first
+    // Routh pivot) is 0, so the modular routine evaluates that point by the determinant of the
+    // Hurwitz matrix [[a₁, a₃], [a₀, a₂]] instead of the Routh recursion: Δ₂ = c₂c₁ − c₃c₀
+    // (by hand) at every w, that point included.
+    let (c3, c2, c1, c0) = ([1_i128, 1], [0_i128, 1], [3_i128, 5], [2_i128, 1]);
+    let got = last_hurwitz_minor(&[int_poly(&c0), int_poly(&c1), int_poly(&c2), int_poly(&c3)]);
+    let mut expected = product(&c2, &c1);
+    for (k, x) in product(&c3, &c0).into_iter().enumerate() {
+        expected[k] -= x;
+    }
+    assert_eq!(expected, [-2, 0, 4].map(BigInt::from), "w(3 + 5w) − (1 + w)(2 + w) = −2 + 4w²");
+    assert_eq!(got, IntPoly::new(expected), "Δ₂ = c₂c₁ − c₃c₀");
+}
