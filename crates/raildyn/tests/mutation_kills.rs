@@ -131,3 +131,40 @@ fn exact_decimal_is_the_decimal_written_including_its_sign() {
     }
     assert_eq!(exact_decimal(f64::NAN), None);
 }
+
+/// A stability picture written by hand: boundaries at the given speeds, `true` where stability is lost.
+fn picture(stable_at_low_speed: bool, boundaries: &[(i64, bool)]) -> raildyn::ExactStability {
+    use algebra::{IntPoly, Rational};
+    let boundaries = boundaries
+        .iter()
+        .map(|&(v, destabilising)| raildyn::StabilityBoundary {
+            bracket: (Rational::integer(v), Rational::integer(v)),
+            speed: v as f64,
+            destabilising,
+        })
+        .collect();
+    raildyn::ExactStability { hurwitz_minor: IntPoly::new(Vec::new()), stable_at_low_speed, boundaries }
+}
+
+#[test]
+fn the_first_loss_of_stability_above_a_speed_is_read_off_the_boundaries() {
+    // Stable below 10, unstable on (10, 20), stable on (20, 30), unstable above 30. Above a speed
+    // the vehicle is stable at, the first loss is the next destabilising boundary; at a speed
+    // where it is unstable (or exactly at a loss of stability) there is none.
+    let s = picture(true, &[(10, true), (20, false), (30, true)]);
+    let above = |lower: f64| s.critical_above(lower).map(|b| b.speed);
+    assert_eq!(s.critical().map(|b| b.speed), Some(10.0));
+    assert_eq!(above(5.0), Some(10.0));
+    assert_eq!(above(10.0), None, "at the loss of stability itself");
+    assert_eq!(above(15.0), None, "unstable there");
+    assert_eq!(above(20.0), Some(30.0), "at the regain of stability");
+    assert_eq!(above(25.0), Some(30.0));
+    assert_eq!(above(35.0), None);
+    // Unstable at low speed, stable on (10, 20): no classical critical speed, but one above 15.
+    let u = picture(false, &[(10, false), (20, true)]);
+    assert_eq!(u.critical().map(|b| b.speed), None);
+    assert_eq!(u.critical_above(5.0).map(|b| b.speed), None);
+    assert_eq!(u.critical_above(15.0).map(|b| b.speed), Some(20.0));
+    // Stable at every speed.
+    assert_eq!(picture(true, &[]).critical_above(1.0).map(|b| b.speed), None);
+}
