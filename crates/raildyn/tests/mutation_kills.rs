@@ -168,3 +168,21 @@ fn the_first_loss_of_stability_above_a_speed_is_read_off_the_boundaries() {
     // Stable at every speed.
     assert_eq!(picture(true, &[]).critical_above(1.0).map(|b| b.speed), None);
 }
+
+#[test]
+fn the_reported_hurwitz_minor_is_primitive_and_free_of_w() {
+    // ExactStability::hurwitz_minor is documented as Δ_{n−1}(w) divided by its content and by the
+    // largest power of w dividing it: the gcd of its integer coefficients is 1 and its constant
+    // coefficient is not zero. The raw minors of these vehicles have a content above 1 (rows scaled
+    // to integers), so a minor multiplied by its content instead of divided fails.
+    use num_integer::Integer;
+    for file in ["wickens-wheelset.toml", "freight-wagon.toml", "flexible-bogie.toml"] {
+        let path = format!("{}/../../vehicles/{file}", env!("CARGO_MANIFEST_DIR"));
+        let vehicle = raildyn::Vehicle::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let minor = raildyn::exact_stability(&vehicle).expect("exact stability").hurwitz_minor;
+        let c = minor.coefficients();
+        let content = c.iter().fold(num_bigint::BigInt::from(0), |g, x| g.gcd(x));
+        assert_eq!(content, num_bigint::BigInt::from(1), "{file}: content of the minor");
+        assert!(c.first().is_some_and(|x| x != &num_bigint::BigInt::from(0)), "{file}: a factor w left");
+    }
+}
