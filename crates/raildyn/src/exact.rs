@@ -271,3 +271,38 @@ fn stable_at(coefficients: &[IntPoly], w: &Rational) -> bool {
     }
     true
 }
+
+/// Checks written for mutants that survived `cargo mutants` (see docs/mutation-testing.md).
+#[cfg(test)]
+mod mutation_kills {
+    use super::*;
+
+    fn poly(coefficients: &[i64]) -> IntPoly {
+        IntPoly::new(coefficients.iter().map(|&c| BigInt::from(c)).collect())
+    }
+
+    fn at(w: (i64, i64)) -> Rational {
+        Rational::new(w.0, w.1).expect("non-zero denominator")
+    }
+
+    #[test]
+    fn exact_hurwitz_test_against_roots_known_by_hand() {
+        // p² + p − 1 has the root (√5 − 1)/2 > 0; p² + p + 1 has roots (−1 ± i√3)/2; p³ + p² + p + 1 =
+        // (p + 1)(p² + 1) has ±i on the axis; (p + 1)(p + 2)(p + 3) = p³ + 6p² + 11p + 6; p³ + p² + 2p + 8 =
+        // (p + 2)(p² − p + 4) has roots (1 ± i√15)/2. Coefficients constant in w, lowest power first.
+        let constant = |c: &[i64]| c.iter().map(|&x| poly(&[x])).collect::<Vec<_>>();
+        let w = at((1, 3));
+        assert!(!stable_at(&constant(&[-1, 1, 1]), &w), "p² + p − 1: a root at +0.618");
+        assert!(stable_at(&constant(&[1, 1, 1]), &w), "p² + p + 1");
+        assert!(!stable_at(&constant(&[1, 1, 1, 1]), &w), "(p + 1)(p² + 1): roots on the axis");
+        assert!(stable_at(&constant(&[6, 11, 6, 1]), &w), "(p + 1)(p + 2)(p + 3)");
+        assert!(!stable_at(&constant(&[8, 2, 1, 1]), &w), "(p + 2)(p² − p + 4)");
+        assert!(!stable_at(&constant(&[-6, 11, 6, 1]), &w), "p³ + 6p² + 11p − 6: a constant term below 0");
+        // The damping p-coefficient 1 − 2w changes sign at w = ½: p² + (1 − 2w)p + 1 is stable for w < ½.
+        let damped = [poly(&[1]), poly(&[1, -2]), poly(&[1])];
+        assert!(stable_at(&damped, &at((1, 3))));
+        assert!(stable_at(&damped, &at((49, 100))));
+        assert!(!stable_at(&damped, &at((1, 2))), "on the axis at w = ½");
+        assert!(!stable_at(&damped, &at((51, 100))));
+    }
+}
