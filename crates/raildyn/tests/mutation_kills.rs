@@ -186,3 +186,41 @@ fn the_reported_hurwitz_minor_is_primitive_and_free_of_w() {
         assert!(c.first().is_some_and(|x| x != &num_bigint::BigInt::from(0)), "{file}: a factor w left");
     }
 }
+
+#[test]
+fn the_eigenvalue_scan_of_the_grouped_paper_models_finds_the_exact_in_speed_critical_speed() {
+    // The scan of the non-dimensional grouped matrix (state matrix in w = 1/v, eigenvalues) against
+    // the exact-in-speed Hurwitz test of the dimensional matrices (rationals, no groups, no
+    // eigenvalues): V_c = V₀ · v_c to 1e-9 for the paper's wheelset and bogie.
+    use raildyn::stability::critical_speed_from_eigenvalues;
+    for (file, model) in
+        [("wickens-wheelset.toml", raildyn::wheelset().unwrap()), ("wickens-bogie.toml", raildyn::bogie().unwrap())]
+    {
+        let path = format!("{}/../../vehicles/{file}", env!("CARGO_MANIFEST_DIR"));
+        let vehicle = raildyn::Vehicle::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let raildyn::Vehicle::Paper(spec) = &vehicle else { panic!("flat file") };
+        let bindings = raildyn::evaluate::group_bindings(&model, spec).unwrap();
+        let crossing = critical_speed_from_eigenvalues(&model.grouped, &bindings, 0.1, 10.0)
+            .expect("scan")
+            .expect("the paper's vehicles hunt");
+        let exact = raildyn::exact_critical_speed(&vehicle).unwrap().expect("the paper's vehicles hunt");
+        let scanned = spec.reference_speed() * crossing.parameter;
+        assert!((scanned - exact.speed).abs() < 1e-9 * exact.speed, "{file}: {scanned} vs {}", exact.speed);
+        // A speed interval that is not positive, increasing and finite is refused.
+        for (lower, upper) in [(0.0, 1.0), (-1.0, 1.0), (1.0, 1.0), (2.0, 1.0), (0.1, f64::INFINITY), (f64::NAN, 1.0)] {
+            let scan = critical_speed_from_eigenvalues(&model.grouped, &bindings, lower, upper);
+            assert!(scan.is_err(), "{file}: [{lower}, {upper}] accepted");
+        }
+    }
+}
+
+#[test]
+fn a_last_minor_with_an_odd_power_of_w_is_not_the_paper_form() {
+    // det = s⁴ + w s³ + (3 + w + w²) s² + w s + 1: by hand Δ₃ = a₁a₂a₃ − a₀a₃² − a₁²a₄
+    // = w²(3 + w + w²) − w² − w² = w²(1 + w + w²), not w^k times a polynomial in w², so the closed
+    // form v_c² = −c₁/c₀ does not apply (p₁/p₃ = 1 is free of w, so only that test can refuse it).
+    let det = algebra::parse_poly("s^4 + w*s^3 + (3 + w + w^2)*s^2 + w*s + 1").expect("parses");
+    let grouped = algebra::Matrix::from_rows(vec![vec![det]]).expect("1 × 1");
+    let point = raildyn::stability::critical_point(&grouped);
+    assert!(point.is_err(), "accepted: v_c² = {:?}", point.map(|p| p.speed_sq.to_string()));
+}
