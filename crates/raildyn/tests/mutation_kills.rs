@@ -206,10 +206,13 @@ fn the_eigenvalue_scan_of_the_grouped_paper_models_finds_the_exact_in_speed_crit
         let exact = raildyn::exact_critical_speed(&vehicle).unwrap().expect("the paper's vehicles hunt");
         let scanned = spec.reference_speed() * crossing.parameter;
         assert!((scanned - exact.speed).abs() < 1e-9 * exact.speed, "{file}: {scanned} vs {}", exact.speed);
-        // A speed interval that is not positive, increasing and finite is refused.
+        // A speed interval that is not positive, increasing and finite is refused as such (not by the scan).
         for (lower, upper) in [(0.0, 1.0), (-1.0, 1.0), (1.0, 1.0), (2.0, 1.0), (0.1, f64::INFINITY), (f64::NAN, 1.0)] {
-            let scan = critical_speed_from_eigenvalues(&model.grouped, &bindings, lower, upper);
-            assert!(scan.is_err(), "{file}: [{lower}, {upper}] accepted");
+            let message = match critical_speed_from_eigenvalues(&model.grouped, &bindings, lower, upper) {
+                Err(e) => e.to_string(),
+                Ok(_) => panic!("{file}: [{lower}, {upper}] accepted"),
+            };
+            assert!(message.contains("must be positive and increasing"), "{file}: [{lower}, {upper}]: {message}");
         }
     }
 }
