@@ -227,3 +227,45 @@ fn a_last_minor_with_an_odd_power_of_w_is_not_the_paper_form() {
     let point = raildyn::stability::critical_point(&grouped);
     assert!(point.is_err(), "accepted: v_c² = {:?}", point.map(|p| p.speed_sq.to_string()));
 }
+
+#[test]
+fn the_contact_geometry_derivation_records_its_steps_and_results() {
+    // Each step is recorded under its ID and its named results can be looked up. By hand from the
+    // tangency of the two arcs: δ_A = δ₀ + q₁/(R − R′), so r_A − r₀ ≈ (R/2)(δ_A² − δ₀²) has the
+    // q₁-coefficient λ = Rδ₀/(R − R′), and ε = l/(R − R′).
+    let mut derivation = Derivation::default();
+    let contact = contact_geometry(&mut derivation).expect("derives");
+    let ids: Vec<&str> = derivation.steps.iter().map(|s| s.id).collect();
+    assert_eq!(ids, ["WS-CONTACT-ANGLE", "WS-ROLLING-RADIUS", "WS-NORMAL-REACTIONS", "WS-GRAVITATIONAL-STIFFNESS"]);
+    let gap = &sym("R") - &sym("R_p");
+    let lambda = (&sym("R") * &sym("delta0")).checked_div(&gap).expect("R ≠ R′");
+    let eps = sym("l").checked_div(&gap).expect("R ≠ R′");
+    assert_eq!(derivation.result("lambda"), Some(&lambda));
+    assert_eq!(derivation.result("eps"), Some(&eps));
+    assert_eq!(contact.conicity, lambda);
+    let step = derivation.step("WS-ROLLING-RADIUS").expect("the rolling-radius step");
+    assert!(step.results.iter().any(|(name, value)| name == "lambda" && value == &lambda));
+    assert!(derivation.step("WS-NO-SUCH-STEP").is_none() && derivation.result("no such result").is_none());
+}
+
+#[test]
+fn drop_products_drops_exactly_the_products_of_the_small_quantity_with_a_coordinate() {
+    // e = δ₀ + δ₀q₁ + q₁ + δ₀²Q₁ + W: the products of δ₀ with q₁ or Q₁ are δ₀q₁ and δ₀²Q₁; δ₀ alone
+    // and W are not products with a coordinate, and q₁ has no δ₀.
+    use raildyn::derivation::drop_products;
+    let (d, q, f, w) = (sym("delta0"), sym("q1"), sym("Q1"), sym("W"));
+    let e = &(&(&(&d + &(&d * &q)) + &q) + &(&(&d * &d) * &f)) + &w;
+    let (kept, dropped) =
+        drop_products(&e, Var::new("delta0"), &[Var::new("q1"), Var::new("Q1")]).expect("a polynomial");
+    assert_eq!(kept, &(&d + &q) + &w);
+    assert_eq!(dropped, &(&d * &q) + &(&(&d * &d) * &f));
+    // In the derivation: N′δ′ − Nδ = −W q₁/(R − R′) + r₀δ₀Q₁/l by hand (N, N′ = W/2 ∓ r₀Q₁/(2l),
+    // δ, δ′ = δ₀ ± q₁/(R − R′)); the second term is the product dropped.
+    let mut derivation = Derivation::default();
+    contact_geometry(&mut derivation).expect("derives");
+    let gap = &sym("R") - &sym("R_p");
+    let by_hand_dropped = (&(&sym("r0") * &d) * &f).checked_div(&sym("l")).expect("l ≠ 0");
+    let by_hand_kept = -&(&w * &q).checked_div(&gap).expect("R ≠ R′");
+    assert_eq!(derivation.result("dropped"), Some(&by_hand_dropped));
+    assert_eq!(derivation.result("N_p*delta_B - N*delta_A"), Some(&by_hand_kept));
+}
