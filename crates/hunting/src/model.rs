@@ -476,6 +476,126 @@ impl NonlinearVehicle {
     }
 }
 
+impl NonlinearVehicle {
+    /// `f`, `∂f/∂x` and `∂f/∂V` at `(x, V)`, each where asked for: one piece of code for the three
+    /// [`VectorField`] methods, so that a variational flow (which needs all three at every stage)
+    /// evaluates every wheel's creepages and creep law once, not three times.
+    ///
+    /// No allocation: the generalised forces `Q` (and their derivatives) are accumulated in the
+    /// upper halves of the outputs (`value[..n]`, the first `n` rows of `jacobian`,
+    /// `by_speed[..n]`), which hold `ẋ = v`'s part and are written last; `M⁻¹ Q` goes to the lower.
+    fn field(
+        &self,
+        x: &[f64],
+        speed: f64,
+        mut value: Option<&mut [f64]>,
+        mut jacobian: Option<&mut DMatrix<f64>>,
+        mut by_speed: Option<&mut [f64]>,
+    ) {
+        let n = self.coordinate_count();
+        if let Some(q) = value.as_deref_mut() {
+            q[..n].fill(0.0);
+        }
+        if let Some(dq) = jacobian.as_deref_mut() {
+            // dq[(i, j)] = ∂Qᵢ/∂x_j, Q the net generalised force.
+            for i in 0..n {
+                for k in 0..n {
+                    dq[(i, k)] = -self.stiffness[(i, k)];
+                    dq[(i, n + k)] = -self.damping[(i, k)];
+                }
+            }
+        }
+        if let Some(q) = by_speed.as_deref_mut() {
+            q[..n].fill(0.0);
+        }
+        for wheel in &self.wheels {
+            let map = self.creepages(wheel, x, speed);
+            let (force, by_linear) = self.creep_force(map.gamma);
+            if let Some(q) = value.as_deref_mut() {
+                self.add_virtual_work(wheel, force, &mut q[..n]);
+            }
+            if let Some(dq) = jacobian.as_deref_mut() {
+                // ∂F/∂x_j = Σ_r (∂F/∂F_lin,r)(−f_r ∂γ_r/∂x_j).
+                let c = wheel.side * self.contact_half_distance;
+                for (r, terms) in map.by_state.iter().enumerate() {
+                    for (j, k) in terms {
+                        let fx = by_linear[0][r] * (-self.creep[r] * k);
+                        let fy = by_linear[1][r] * (-self.creep[r] * k);
+                        dq[(wheel.lateral, *j)] += fy;
+                        dq[(wheel.yaw, *j)] += -c * fx + wheel.offset * fy;
+                    }
+                }
+            }
+            if let Some(q) = by_speed.as_deref_mut() {
+                let by_linear_speed = [-self.creep[0] * map.by_speed[0], -self.creep[1] * map.by_speed[1]];
+                let force = [
+                    by_linear[0][0] * by_linear_speed[0] + by_linear[0][1] * by_linear_speed[1],
+                    by_linear[1][0] * by_linear_speed[0] + by_linear[1][1] * by_linear_speed[1],
+                ];
+                self.add_virtual_work(wheel, force, &mut q[..n]);
+            }
+        }
+        if value.is_some() || jacobian.is_some() {
+            for axle in &self.axles {
+                let (force, slope) = self.flange_force(axle, x);
+                if let Some(q) = value.as_deref_mut() {
+                    q[axle.lateral] += force;
+                    q[axle.yaw] += axle.offset * force;
+                }
+                if let Some(dq) = jacobian.as_deref_mut()
+                    && slope != 0.0
+                {
+                    for (i, wi) in [(axle.lateral, 1.0), (axle.yaw, axle.offset)] {
+                        dq[(i, axle.lateral)] += wi * slope;
+                        dq[(i, axle.yaw)] += wi * slope * axle.offset;
+                    }
+                }
+            }
+        }
+        let [mass_inverse, damping, stiffness] = &self.sparse;
+        if let Some(out) = value {
+            let (q, acceleration) = out.split_at_mut(n);
+            for &(i, k, c) in damping {
+                q[i] -= c * x[n + k];
+            }
+            for &(i, k, c) in stiffness {
+                q[i] -= c * x[k];
+            }
+            acceleration.fill(0.0);
+            for &(i, k, c) in mass_inverse {
+                acceleration[i] += c * q[k];
+            }
+            q.copy_from_slice(&x[n..]);
+        }
+        if let Some(out) = jacobian {
+            for j in 0..2 * n {
+                for i in 0..n {
+                    out[(n + i, j)] = 0.0;
+                }
+            }
+            for &(i, k, c) in mass_inverse {
+                for j in 0..2 * n {
+                    let term = c * out[(k, j)];
+                    out[(n + i, j)] += term;
+                }
+            }
+            for j in 0..2 * n {
+                for i in 0..n {
+                    out[(i, j)] = if j == n + i { 1.0 } else { 0.0 };
+                }
+            }
+        }
+        if let Some(out) = by_speed {
+            let (q, acceleration) = out.split_at_mut(n);
+            acceleration.fill(0.0);
+            for &(i, k, c) in mass_inverse {
+                acceleration[i] += c * q[k];
+            }
+            q.fill(0.0);
+        }
+    }
+}
+
 struct CreepageMap {
     gamma: [f64; 2],
     by_state: [[(usize, f64); 3]; 2],
@@ -488,96 +608,26 @@ impl VectorField for NonlinearVehicle {
     }
 
     fn evaluate(&self, x: &[f64], speed: f64, out: &mut [f64]) {
-        let n = self.coordinate_count();
-        let mut q = self.creep_generalised_force(x, speed);
-        for axle in &self.axles {
-            let (force, _) = self.flange_force(axle, x);
-            q[axle.lateral] += force;
-            q[axle.yaw] += axle.offset * force;
-        }
-        let [mass_inverse, damping, stiffness] = &self.sparse;
-        for &(i, k, c) in damping {
-            q[i] -= c * x[n + k];
-        }
-        for &(i, k, c) in stiffness {
-            q[i] -= c * x[k];
-        }
-        out[..n].copy_from_slice(&x[n..]);
-        out[n..].fill(0.0);
-        for &(i, k, c) in mass_inverse {
-            out[n + i] += c * q[k];
-        }
+        self.field(x, speed, Some(out), None, None);
     }
 
     fn jacobian(&self, x: &[f64], speed: f64, out: &mut DMatrix<f64>) {
-        let n = self.coordinate_count();
-        // dq[(i, j)] = ∂Qᵢ/∂x_j, Q the net generalised force.
-        let mut dq = DMatrix::zeros(n, 2 * n);
-        for i in 0..n {
-            for k in 0..n {
-                dq[(i, k)] = -self.stiffness[(i, k)];
-                dq[(i, n + k)] = -self.damping[(i, k)];
-            }
-        }
-        for wheel in &self.wheels {
-            let map = self.creepages(wheel, x, speed);
-            let (_, by_linear) = self.creep_force(map.gamma);
-            // ∂F/∂x_j = Σ_r (∂F/∂F_lin,r)(−f_r ∂γ_r/∂x_j).
-            let mut by_state = [[0.0; 2]; 6];
-            let mut columns = [0usize; 6];
-            for (r, terms) in map.by_state.iter().enumerate() {
-                for (t, (j, k)) in terms.iter().enumerate() {
-                    let slot = 3 * r + t;
-                    columns[slot] = *j;
-                    for (row, by_linear_row) in by_linear.iter().enumerate() {
-                        by_state[slot][row] = by_linear_row[r] * (-self.creep[r] * k);
-                    }
-                }
-            }
-            let c = wheel.side * self.contact_half_distance;
-            for (slot, j) in columns.iter().enumerate() {
-                let [fx, fy] = by_state[slot];
-                dq[(wheel.lateral, *j)] += fy;
-                dq[(wheel.yaw, *j)] += -c * fx + wheel.offset * fy;
-            }
-        }
-        for axle in &self.axles {
-            let (_, slope) = self.flange_force(axle, x);
-            if slope != 0.0 {
-                for (i, wi) in [(axle.lateral, 1.0), (axle.yaw, axle.offset)] {
-                    dq[(i, axle.lateral)] += wi * slope;
-                    dq[(i, axle.yaw)] += wi * slope * axle.offset;
-                }
-            }
-        }
-        out.fill(0.0);
-        for i in 0..n {
-            out[(i, n + i)] = 1.0;
-        }
-        for &(i, k, c) in &self.sparse[0] {
-            for j in 0..2 * n {
-                out[(n + i, j)] += c * dq[(k, j)];
-            }
-        }
+        self.field(x, speed, None, Some(out), None);
     }
 
     fn parameter_derivative(&self, x: &[f64], speed: f64, out: &mut [f64]) {
-        let n = self.coordinate_count();
-        let mut q = vec![0.0; n];
-        for wheel in &self.wheels {
-            let map = self.creepages(wheel, x, speed);
-            let (_, by_linear) = self.creep_force(map.gamma);
-            let by_linear_speed = [-self.creep[0] * map.by_speed[0], -self.creep[1] * map.by_speed[1]];
-            let force = [
-                by_linear[0][0] * by_linear_speed[0] + by_linear[0][1] * by_linear_speed[1],
-                by_linear[1][0] * by_linear_speed[0] + by_linear[1][1] * by_linear_speed[1],
-            ];
-            self.add_virtual_work(wheel, force, &mut q);
-        }
-        out.fill(0.0);
-        for &(i, k, c) in &self.sparse[0] {
-            out[n + i] += c * q[k];
-        }
+        self.field(x, speed, None, None, Some(out));
+    }
+
+    fn evaluate_with_derivatives(
+        &self,
+        x: &[f64],
+        speed: f64,
+        value: &mut [f64],
+        jacobian: &mut DMatrix<f64>,
+        parameter_derivative: &mut [f64],
+    ) {
+        self.field(x, speed, Some(value), Some(jacobian), Some(parameter_derivative));
     }
 
     /// Two surfaces per wheelset for the flange (`y_w = ±δ`), then, with a profile pair, two per

@@ -26,7 +26,9 @@
 //! `[0, θ*]`. Without this the flow would jump (by the excursion's whole effect) as a step end
 //! happens to fall inside it or not, and a Newton iteration on it could not converge near a
 //! grazing orbit. The rate is the central difference of `σ` along the extension's tangent
-//! (exact for a linear `σ`). The same extrema give every surface's range `[min σᵢ, max σᵢ]`
+//! (exact for a linear `σ`), computed once per step at its end: the rate at a step's start is
+//! the previous step's end rate rescaled (first same as last), and `σ` at both ends is the value
+//! event location has computed anyway. The same extrema give every surface's range `[min σᵢ, max σᵢ]`
 //! over the trajectory ([`Flow::switching_range`]), from which a grazing (`max σᵢ` or `min σᵢ`
 //! crossing zero along a family of orbits) is detected. Assumed: at most one interior extremum
 //! of each `σᵢ` per step (as for the components' extrema).
@@ -260,11 +262,9 @@ pub fn flow<F: VectorField + ?Sized>(
         let (phi, xi) = rest.split_at(n * n);
         let (dx, dr) = out.split_at_mut(n);
         let (dphi, dxi) = dr.split_at_mut(n * n);
-        field.evaluate(x, parameter, dx);
+        field.evaluate_with_derivatives(x, parameter, dx, &mut jacobian, dxi);
         ensure_finite(dx.iter(), "vector field f(x, p)")?;
-        field.jacobian(x, parameter, &mut jacobian);
         ensure_finite(jacobian.iter(), "Jacobian ∂f/∂x")?;
-        field.parameter_derivative(x, parameter, dxi);
         ensure_finite(dxi.iter(), "parameter derivative ∂f/∂p")?;
         dphi.fill(0.0);
         if sparse.load(&jacobian) {
@@ -418,10 +418,10 @@ struct SwitchingScratch {
     start: Vec<f64>,
     end: Vec<f64>,
     rates: Vec<f64>,
-    /// `σ(x̃(θ))` at the last `θ` of [`SwitchingScratch::rates`].
+    /// `σ` at an extremum found.
     values: Vec<f64>,
-    at_start: Vec<f64>,
-    at_end: Vec<f64>,
+    /// `dσ/dt` at the end of the last step given to [`switching_extrema`].
+    end_rate: Vec<f64>,
 }
 
 impl SwitchingScratch {
@@ -436,8 +436,7 @@ impl SwitchingScratch {
             end: vec![0.0; surfaces],
             rates: vec![0.0; surfaces],
             values: vec![0.0; surfaces],
-            at_start: vec![0.0; surfaces],
-            at_end: vec![0.0; surfaces],
+            end_rate: vec![0.0; surfaces],
         }
     }
 
@@ -454,7 +453,7 @@ impl SwitchingScratch {
         let n = self.point.len();
         if theta == 0.0 || theta == 1.0 {
             // The continuous extension is Hermite at the step's ends: x̃(0) = y₀, x̃′(0) = h k₁,
-            // x̃(1) = y₁, x̃′(1) = h k₇. Every step asks for both ends, so no dense evaluation there.
+            // x̃(1) = y₁, x̃′(1) = h k₇. Every step asks for its end, so no dense evaluation there.
             let (x, k) = if theta == 0.0 { (y, &core.stages[0]) } else { (&core.y_new[..], &core.stages[6]) };
             self.point.copy_from_slice(&x[..n]);
             for (t, k) in self.tangent.iter_mut().zip(&k[..n]) {
@@ -475,13 +474,20 @@ impl SwitchingScratch {
         for (k, rate) in rates.iter_mut().enumerate() {
             *rate = (self.plus[k] - self.minus[k]) / (2.0 * RATE_INCREMENT);
         }
-        field.switching(&self.point, &mut self.values);
     }
 }
 
 /// The interior extremum `(θ*, σᵢ(x̃(θ*)))` of every switching function on the step `(y, h)`
 /// whose rate changes sign between the step's ends, else `None`, into `extrema` (see the module
 /// documentation).
+///
+/// `at_start`, `at_end` are `σ(y₀)`, `σ(y₁)`, which the caller has. The rate `dσ/dθ` at the end
+/// is computed (into [`SwitchingScratch::end_rate`], per unit time); the one at the start is
+/// `h` times `start_rate`, the rate per unit time at `y₀`, which is the previous step's end rate:
+/// `y₀` and `k₁` are the previous step's `y₁` and `k₇` (first same as last), so the tangent
+/// `h k₁` is the previous one scaled by `h/h₋`, and for an affine `σ` (the central difference is
+/// exact for it) the scaled rate is the one a fresh difference gives, up to rounding.
+#[allow(clippy::too_many_arguments)]
 fn switching_extrema<F: VectorField + ?Sized>(
     field: &F,
     core: &Dopri5Core,
@@ -489,16 +495,19 @@ fn switching_extrema<F: VectorField + ?Sized>(
     h: f64,
     scratch: &mut SwitchingScratch,
     extrema: &mut [Option<(f64, f64)>],
+    (at_start, at_end): (&[f64], &[f64]),
+    start_rate: &[f64],
 ) -> Result<()> {
     let mut start = std::mem::take(&mut scratch.start);
     let mut end = std::mem::take(&mut scratch.end);
     let mut rates = std::mem::take(&mut scratch.rates);
-    let mut at_start = std::mem::take(&mut scratch.at_start);
-    scratch.rates(field, core, y, h, 0.0, &mut start);
-    at_start.copy_from_slice(&scratch.values);
+    for (s, r) in start.iter_mut().zip(start_rate) {
+        *s = h * r;
+    }
     scratch.rates(field, core, y, h, 1.0, &mut end);
-    let mut at_end = std::mem::take(&mut scratch.at_end);
-    at_end.copy_from_slice(&scratch.values);
+    for (e, r) in scratch.end_rate.iter_mut().zip(&end) {
+        *e = r / h;
+    }
     let mut outcome = Ok(());
     for (i, extremum) in extrema.iter_mut().enumerate() {
         *extremum = None;
@@ -533,7 +542,6 @@ fn switching_extrema<F: VectorField + ?Sized>(
         *extremum = Some((theta, scratch.values[i]));
     }
     (scratch.start, scratch.end, scratch.rates) = (start, end, rates);
-    (scratch.at_start, scratch.at_end) = (at_start, at_end);
     outcome
 }
 
@@ -579,6 +587,12 @@ impl Problem<'_> {
 
         let mut switching_range = StateRange::new(&sigma);
         let mut scratch = SwitchingScratch::new(n, surfaces);
+        // dσ/dt at the current point: from here on each accepted step's end rate (first same as last).
+        let mut start_rate = vec![0.0; surfaces];
+        if surfaces > 0 {
+            scratch.rates(field, &core, y, h, 0.0, &mut start_rate);
+            start_rate.iter_mut().for_each(|r| *r /= h);
+        }
         let mut extrema = vec![None; surfaces];
         let mut events = Vec::new();
         let mut statistics = IntegrationStatistics::default();
@@ -613,7 +627,7 @@ impl Problem<'_> {
             if surfaces > 0 {
                 field.switching(&core.y_new[..n], &mut sigma_end);
                 ensure_finite(sigma_end.iter(), "switching function σ(x)")?;
-                switching_extrema(field, &core, y, h, &mut scratch, &mut extrema)?;
+                switching_extrema(field, &core, y, h, &mut scratch, &mut extrema, (&sigma, &sigma_end), &start_rate)?;
                 let mut earliest: Option<(f64, usize)> = None;
                 for i in 0..surfaces {
                     if side[i] == 0.0 {
@@ -660,9 +674,14 @@ impl Problem<'_> {
                     core.attempt(rhs, t, y, step, t_new)?;
                     events.push(SwitchingEvent { time: t_new, surface: i });
                     event = Some(i);
-                    switching_extrema(field, &core, y, step, &mut scratch, &mut extrema)?;
+                    field.switching(&core.y_new[..n], &mut sigma_end);
+                    ensure_finite(sigma_end.iter(), "switching function σ(x)")?;
+                    let ends = (&sigma[..], &sigma_end[..]);
+                    switching_extrema(field, &core, y, step, &mut scratch, &mut extrema, ends, &start_rate)?;
                 }
-                field.switching(&core.y_new[..n], &mut sigma);
+                // σ at the step's end, where the next starts.
+                sigma.copy_from_slice(&sigma_end);
+                start_rate.copy_from_slice(&scratch.end_rate);
                 for i in 0..surfaces {
                     switching_range.include(i, sigma[i]);
                     if let Some((_, value)) = extrema[i] {

@@ -27,6 +27,22 @@ pub trait VectorField: Sync {
     fn jacobian(&self, x: &[f64], parameter: f64, out: &mut DMatrix<f64>);
     /// Writes `∂f/∂p (x, p)` into `out` (length `n`).
     fn parameter_derivative(&self, x: &[f64], parameter: f64, out: &mut [f64]);
+    /// Writes `f`, `∂f/∂x` and `∂f/∂p` at `(x, p)` together: the variational equations need all
+    /// three at every stage. The default calls [`VectorField::evaluate`],
+    /// [`VectorField::jacobian`] and [`VectorField::parameter_derivative`]; a field whose three
+    /// share most of their work (a vehicle's creep forces, say) overrides it, with the same values.
+    fn evaluate_with_derivatives(
+        &self,
+        x: &[f64],
+        parameter: f64,
+        value: &mut [f64],
+        jacobian: &mut DMatrix<f64>,
+        parameter_derivative: &mut [f64],
+    ) {
+        self.evaluate(x, parameter, value);
+        self.jacobian(x, parameter, jacobian);
+        self.parameter_derivative(x, parameter, parameter_derivative);
+    }
     /// The number of switching functions `σᵢ`; 0 for a smooth field.
     fn switching_count(&self) -> usize {
         0
