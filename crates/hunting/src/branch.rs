@@ -9,7 +9,8 @@
 //!   circle. A fold (`dV/ds` changes sign) is located by Brent's method on `dV/ds` and carries
 //!   its own cycle (one multiplier is there 1, double).
 //! * The amplitude reported is the hunting crate's: the largest `|y + aψ|` of the reference
-//!   wheelset over the cycle ([`crate::cycles::amplitude_over`], one plain integration per point);
+//!   wheelset over the cycle ([`crate::cycles::amplitude_over`], one plain integration per point;
+//!   for a wheelset with `a = 0`, the range of `y` the continuation's own flow located);
 //!   continuation's own measure (the state's max-norm) only ends a branch at the Hopf point,
 //!   where it falls below [`BranchSettings::min_state_amplitude`].
 //! * Grazings: where the cycle of a wheelset starts (or stops) touching its flange — the largest
@@ -74,8 +75,15 @@ impl BranchPoint {
         reference_axle: usize,
         integrator: &Dopri5Options,
     ) -> Result<BranchPoint, String> {
-        let amplitude =
-            amplitude_over(vehicle, p.initial_state.as_slice(), p.period, p.parameter, reference_axle, integrator)?;
+        let axle = &vehicle.axles()[reference_axle];
+        // A wheelset that is a body of its own (offset 0) has y_w = y, whose range over the orbit
+        // the continuation's flow has (interior extrema located on the continuous extension);
+        // otherwise y + aψ is sampled along one more integration.
+        let amplitude = if axle.offset == 0.0 {
+            p.range.max[axle.lateral].max(-p.range.min[axle.lateral])
+        } else {
+            amplitude_over(vehicle, p.initial_state.as_slice(), p.period, p.parameter, reference_axle, integrator)?
+        };
         Ok(BranchPoint {
             speed: p.parameter,
             amplitude,

@@ -320,18 +320,21 @@ impl NonlinearVehicle {
                 (Some(-half * g.delta_r), half * g.delta_r_slope)
             }
         };
-        let longitudinal = [(y, -spin), (psi, -spin * a), (n + psi, -c / speed)];
-        let lateral = [(psi, -1.0), (n + y, 1.0 / speed), (n + psi, a / speed)];
+        // One division (the field evaluates this at every stage).
+        let inverse = 1.0 / speed;
+        let longitudinal = [(y, -spin), (psi, -spin * a), (n + psi, -c * inverse)];
+        let lateral = [(psi, -1.0), (n + y, inverse), (n + psi, a * inverse)];
         let value = |terms: &[(usize, f64); 3]| terms.iter().map(|(i, k)| k * x[*i]).sum::<f64>();
         let gamma_x = match radius_term {
             None => value(&longitudinal),
-            Some(term) => term - c * x[n + psi] / speed,
+            Some(term) => term - c * x[n + psi] * inverse,
         };
+        let inverse_square = inverse * inverse;
         CreepageMap {
             gamma: [gamma_x, value(&lateral)],
             by_state: [longitudinal, lateral],
             // Only the velocity terms carry 1/V.
-            by_speed: [c * x[n + psi] / (speed * speed), -(x[n + y] + a * x[n + psi]) / (speed * speed)],
+            by_speed: [c * x[n + psi] * inverse_square, -(x[n + y] + a * x[n + psi]) * inverse_square],
         }
     }
 

@@ -192,6 +192,9 @@ pub struct BranchPoint {
     pub iterations: usize,
     /// The range of every switching function over the orbit (see [`Flow::switching_range`]).
     pub switching_range: StateRange,
+    /// The range of every state component over the orbit, interior extrema included (see
+    /// [`Flow::range`]).
+    pub range: StateRange,
 }
 
 /// A located grazing: the orbit between branch points `after` and `after + 1` at which the
@@ -471,6 +474,7 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
             periodicity_residual,
             iterations: corrected.iterations,
             switching_range: flow.switching_range.clone(),
+            range: flow.range.clone(),
         })
     }
 
