@@ -509,6 +509,26 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         Ok((corrected, new_tangent))
     }
 
+    /// The point between `from` and the one a step `h` further along `tangent` at which
+    /// `measure` of the corrected point is zero, given its values at the two ends (of opposite
+    /// signs): Brent's method on the arclength `σ ↦ measure(z(σ))`, `z(σ)` corrected from
+    /// `z + στ`, to `10⁻¹⁰` of the step. Folds and grazings are both located so.
+    fn locate_on_step(
+        &self,
+        from: &Corrected,
+        tangent: &DVector<f64>,
+        h: f64,
+        (at_start, at_end): (f64, f64),
+        measure: impl Fn(&Corrected) -> Result<f64>,
+    ) -> Result<(Corrected, DVector<f64>)> {
+        let (z, reference) = (&from.z, Some(&from.flow));
+        let value = |sigma: f64| measure(&self.correct(&(z + tangent * sigma), tangent, reference)?);
+        let (sigma, _) = brent(value, (0.0, at_start), (h, at_end), None, |_| 1e-10 * h, 100)?;
+        let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
+        let located_tangent = self.tangent(&corrected, tangent)?;
+        Ok((corrected, located_tangent))
+    }
+
     /// The fold between `(z, τ)` and the point a step `h` further, where `τ_p` changes sign.
     fn locate_fold(
         &self,
@@ -517,16 +537,9 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         h: f64,
         slope_end: f64,
     ) -> Result<(Corrected, DVector<f64>)> {
-        let (n, z) = (self.n, &from.z);
-        let reference = Some(&from.flow);
-        let slope = |sigma: f64| -> Result<f64> {
-            let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
-            Ok(self.tangent(&corrected, tangent)?[n + 1])
-        };
-        let (sigma, _) = brent(slope, (0.0, tangent[n + 1]), (h, slope_end), None, |_| 1e-10 * h, 100)?;
-        let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
-        let fold_tangent = self.tangent(&corrected, tangent)?;
-        Ok((corrected, fold_tangent))
+        let n = self.n;
+        let slope = |corrected: &Corrected| Ok(self.tangent(corrected, tangent)?[n + 1]);
+        self.locate_on_step(from, tangent, h, (tangent[n + 1], slope_end), slope)
     }
 
     /// The grazing of `surface` between `from` and the point a step `h` further along `tangent`,
@@ -539,17 +552,9 @@ impl<F: VectorField + ?Sized> Continuer<'_, F> {
         (surface, maximum): (usize, bool),
         value_end: f64,
     ) -> Result<(Corrected, DVector<f64>)> {
-        let z = &from.z;
-        let reference = Some(&from.flow);
-        let value = |sigma: f64| -> Result<f64> {
-            let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
-            Ok(graze_value(&corrected.flow.switching_range, surface, maximum))
-        };
+        let value = |corrected: &Corrected| Ok(graze_value(&corrected.flow.switching_range, surface, maximum));
         let start = graze_value(&from.flow.switching_range, surface, maximum);
-        let (sigma, _) = brent(value, (0.0, start), (h, value_end), None, |_| 1e-10 * h, 100)?;
-        let corrected = self.correct(&(z + tangent * sigma), tangent, reference)?;
-        let grazing_tangent = self.tangent(&corrected, tangent)?;
-        Ok((corrected, grazing_tangent))
+        self.locate_on_step(from, tangent, h, (start, value_end), value)
     }
 
     /// The grazings between `from` and `to` (a step `h` along `tangent`), each located.
