@@ -76,7 +76,7 @@ impl CreepLaw {
     /// The leading nonlinear correction of the force, `F_lin·(g(u) − 1)` to its lowest order in
     /// `F_lin`, for the friction limit `limit = μN`.
     pub fn leading_correction(self, force: [f64; 2], limit: f64) -> [f64; 2] {
-        let magnitude = magnitude(force);
+        let magnitude = force[0].hypot(force[1]);
         let factor = match self {
             CreepLaw::Linear => 0.0,
             CreepLaw::ShenHedrickElkins => -magnitude / (3.0 * limit),
@@ -90,7 +90,7 @@ impl CreepLaw {
         if self == CreepLaw::Linear {
             return (linear, [[1.0, 0.0], [0.0, 1.0]]);
         }
-        let magnitude = magnitude(linear);
+        let magnitude = linear[0].hypot(linear[1]);
         let u = magnitude / limit;
         let (g, dg) = self.scale(u);
         let force = [g * linear[0], g * linear[1]];
@@ -102,14 +102,6 @@ impl CreepLaw {
         ];
         (force, jacobian)
     }
-}
-
-/// `|F|`: `√(F_x² + F_y²)`, which is several times faster than `hypot` and as accurate (to about an
-/// ulp) wherever the squares neither overflow nor underflow to subnormals; `hypot` only outside
-/// that range. The field evaluates it at every stage of every integration.
-fn magnitude([x, y]: [f64; 2]) -> f64 {
-    let square = x * x + y * y;
-    if (f64::MIN_POSITIVE..=f64::MAX).contains(&square) { square.sqrt() } else { x.hypot(y) }
 }
 
 impl std::fmt::Display for CreepLaw {
