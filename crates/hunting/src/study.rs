@@ -18,9 +18,11 @@
 //! 5. Ramp-downs at the file's rate (default [`DEFAULT_RAMP_FRACTION`] × `V_c` per second) and half
 //!    of it, from the top of the range, the independent second method. The speed where the
 //!    motion decays lags the nonlinear critical speed `V_nl`; once the cycle is gone the motion
-//!    decays at the linear rate `σ(V_c − V)`, so from amplitude `A` at `V_nl` it falls below the
-//!    threshold `θ` at `V_d` with `(V_c − V_d)² = (V_c − V_nl)² + 2 ln(A/θ)·rate/σ` (the *expected
-//!    decay speed*). `A` is the fold's amplitude; at a supercritical Hopf point, where the cycle
+//!    decays at the equilibrium's own rate, its spectral abscissa `α(V)` (the least-damped
+//!    eigenvalue's real part, `≈ σ(V − V_c)` near `V_c`), so from amplitude `A` at `V_nl` it falls
+//!    below the threshold `θ` at the `V_d` with `∫_{V_d}^{V_nl} −α dV = ln(A/θ)·rate` (the
+//!    *expected decay speed*, [`linear_decay_speed`]; with `α = σ(V − V_c)` it is
+//!    `(V_c − V_d)² = (V_c − V_nl)² + 2 ln(A/θ)·rate/σ`). `A` is the fold's amplitude; at a supercritical Hopf point, where the cycle
 //!    shrinks to nothing, the motion lags it and follows it only while its relaxation rate
 //!    `σ(V − V_c)` exceeds the relative rate of change, so `A` is the cycle's amplitude at
 //!    `V_c + √(rate/σ)`. At a fold the cycle does not vanish at `V_nl`: the motion first passes
@@ -35,13 +37,15 @@
 
 use crate::branch::{Branch, BranchEnd, BranchPoint, BranchSettings, Fold, continue_branch, lowest_stable_speed};
 use crate::creep::CreepLaw;
-use crate::cycles::{EnergyBalance, axle_history, energy_balance, shoot_cycle, shooting_options};
+use crate::cycles::{
+    EnergyBalance, GAUSS_NODES, GAUSS_WEIGHTS, axle_history, energy_balance, shoot_cycle, shooting_options,
+};
 use crate::families::{Family, LinearHopf, family_of, fundamental_harmonic, linear_hopf_points};
 use crate::file::HuntingVehicle;
 use crate::hopf::{HopfPoint, HopfType, hopf_point};
 use crate::model::{NonlinearVehicle, linear_critical_speed};
 use crate::ramp::{RampDown, RampSettings, ramp_down};
-use numeric::Dopri5Options;
+use numeric::{Dopri5Options, SpeedDependentSystem};
 
 /// A report cycle, the branch it was shot from and the point it was shot from, or why there is none.
 type ShotCycle = Result<(BranchPoint, usize, bool), String>;
@@ -321,10 +325,16 @@ pub fn study(file: &HuntingVehicle) -> Result<HuntingStudy, String> {
             .ok()
             .and_then(|nc| nc.fold.as_ref())
             .and_then(|f| fold_passage_lag(&branches[0], f, rate));
+        // Then the equilibrium's own decay, at its least-damped eigenvalue's rate.
+        let abscissa = |speed: f64| {
+            numeric::eigenvalues(&vehicle.linear_system().state_matrix(speed))
+                .ok()
+                .map(|values| numeric::spectral_abscissa(&values))
+        };
         let expected = match (&nonlinear_critical, sigma) {
-            (Ok(nc), Some(sigma)) => amplitude(nc, sigma).filter(|&a| a > ramp.threshold).map(|a| {
-                let below = vc - (nc.speed - passage.unwrap_or(0.0));
-                vc - (below * below + 2.0 * (a / ramp.threshold).ln() * rate / sigma).sqrt()
+            (Ok(nc), Some(sigma)) => amplitude(nc, sigma).filter(|&a| a > ramp.threshold).and_then(|a| {
+                let from = nc.speed - passage.unwrap_or(0.0);
+                linear_decay_speed(from, (a / ramp.threshold).ln() * rate, from - speed_range.0, abscissa)
             }),
             _ => None,
         };
@@ -456,6 +466,52 @@ pub fn fold_passage_lag(branch: &Branch, fold: &Fold, rate: f64) -> Option<f64> 
     (c1 * c2 > 0.0 && ac.is_finite() && ac > 0.0).then(|| AIRY_FIRST_ZERO * rate.powf(2.0 / 3.0) / ac.cbrt())
 }
 
+/// Panels of the decay integral in [`linear_decay_speed`] (5-point Gauss–Legendre each, exact for
+/// an abscissa that is a polynomial of degree 9 or less in the speed).
+const DECAY_PANELS: usize = 16;
+
+/// The speed `V_d < from` at which a motion decaying at the equilibrium's rate `α(V)` (its
+/// spectral abscissa, `abscissa`) under a ramp `V = from − rate·t` has lost the factor
+/// `e^{log_decay/rate}`: the root of `∫_{V_d}^{from} −α(V) dV = log_decay` (`log_decay = rate·ln(A/θ)`),
+/// searched within `reach` below `from`. With `α = σ(V − V_c)` this is the closed form
+/// `(V_c − V_d)² = (V_c − from)² + 2 log_decay/σ`. `None` where the equilibrium does not decay
+/// enough within `reach` or an eigenvalue solve fails.
+pub fn linear_decay_speed(from: f64, log_decay: f64, reach: f64, abscissa: impl Fn(f64) -> Option<f64>) -> Option<f64> {
+    // ∫_{low}^{high} −α by Gauss–Legendre.
+    let integral = |low: f64, high: f64| -> Option<f64> {
+        let mut sum = 0.0;
+        for (node, weight) in GAUSS_NODES.iter().zip(GAUSS_WEIGHTS) {
+            sum -= weight * abscissa(low + (high - low) * node)?;
+        }
+        Some(sum * (high - low))
+    };
+    if !(reach > 0.0 && log_decay > 0.0) {
+        return None;
+    }
+    let width = reach / DECAY_PANELS as f64;
+    let mut decayed = 0.0;
+    for k in 0..DECAY_PANELS {
+        let high = from - k as f64 * width;
+        let panel = integral(high - width, high)?;
+        if decayed + panel >= log_decay {
+            // Inside this panel: bisection on the panel's lower limit (the integral grows
+            // monotonically as it moves down while α < 0).
+            let (mut above, mut below) = (high, high - width);
+            for _ in 0..60 {
+                let middle = 0.5 * (above + below);
+                if decayed + integral(middle, high)? >= log_decay {
+                    below = middle;
+                } else {
+                    above = middle;
+                }
+            }
+            return Some(0.5 * (above + below));
+        }
+        decayed += panel;
+    }
+    None
+}
+
 /// The amplitude of `branch`'s stable cycles at `speed`, linearly interpolated between its
 /// points, if a stable stretch spans it.
 fn amplitude_at(branch: &Branch, speed: f64) -> Option<f64> {
@@ -465,4 +521,26 @@ fn amplitude_at(branch: &Branch, speed: f64) -> Option<f64> {
         (spans && a.stable && b.stable)
             .then(|| a.amplitude + (b.amplitude - a.amplitude) * (speed - a.speed) / (b.speed - a.speed))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against the closed forms: with `α = σ(V − V_c)` (the linear growth rate near `V_c`),
+    /// `(V_c − V_d)² = (V_c − V_s)² + 2L/σ`; with a constant `α`, `V_d = V_s − L/|α|`. The
+    /// quadrature is exact for both (degree ≤ 9), so only rounding and the tabulated nodes' 15
+    /// digits remain.
+    #[test]
+    fn linear_decay_speed_matches_the_closed_forms() {
+        let (vc, sigma, from, log_decay) = (80.0, 0.5, 76.0, 3.0);
+        let linear = linear_decay_speed(from, log_decay, 30.0, |v| Some(sigma * (v - vc))).unwrap();
+        let closed = vc - ((vc - from).powi(2) + 2.0 * log_decay / sigma).sqrt();
+        assert!((linear - closed).abs() < 1e-12 * vc, "{linear} vs {closed}");
+        let constant = linear_decay_speed(from, log_decay, 30.0, |_| Some(-2.0)).unwrap();
+        assert!((constant - (from - log_decay / 2.0)).abs() < 1e-12 * vc, "{constant}");
+        // Not enough decay within the reach, and a failed eigenvalue solve.
+        assert_eq!(linear_decay_speed(from, log_decay, 1.0, |_| Some(-2.0)), None);
+        assert_eq!(linear_decay_speed(from, log_decay, 30.0, |_| None), None);
+    }
 }
