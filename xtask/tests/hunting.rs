@@ -91,6 +91,15 @@ fn example_wheelset_gives_json_report_and_figures() {
         let decay = ramp["decay_speed"].as_f64().unwrap();
         assert!(decay < nl, "the motion decays below the nonlinear critical speed: {decay}");
         assert_eq!(ramp["agrees"], true);
+        // Closer than the study's own rule (1.5 lags): the time integration decays within 0.041 and 0.048
+        // of the lag V_nl − V_expected of the expected speed (measured at both rates), so 0.15 fails a
+        // factor 2 in the rate, ln(A/θ) or σ of the expected decay speed (the lag moves by √2).
+        let expected = ramp["expected_decay_speed"].as_f64().unwrap();
+        assert!(
+            (decay - expected).abs() <= 0.15 * (nl - expected),
+            "decayed at {decay}, expected {expected}, lag {}",
+            nl - expected
+        );
     }
     assert!(j["energy_balance"]["relative_imbalance"].as_f64().unwrap() < 1e-6);
     let report = std::fs::read_to_string(out.join("report.md")).expect("report");
