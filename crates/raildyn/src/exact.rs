@@ -47,6 +47,8 @@ pub struct ExactStability {
 
 impl ExactStability {
     /// The first loss of stability above `lower` (file units), if the vehicle is stable at `lower`.
+    /// `None` too when `lower` lies above the first loss of stability: the picture ends there (the search
+    /// stops at it), so whether the vehicle regains stability higher up is not known here.
     pub fn critical_above(&self, lower: f64) -> Option<&StabilityBoundary> {
         let mut stable = self.stable_at_low_speed;
         for b in self.boundaries.iter().take_while(|b| b.speed <= lower) {
