@@ -269,3 +269,168 @@ fn drop_products_drops_exactly_the_products_of_the_small_quantity_with_a_coordin
     assert_eq!(derivation.result("dropped"), Some(&by_hand_dropped));
     assert_eq!(derivation.result("N_p*delta_B - N*delta_A"), Some(&by_hand_kept));
 }
+
+// ---- The paper's models (model.rs) against equations of motion written out by hand ----
+//
+// The wheelset (mass m, yaw inertia C) with lateral displacement y = q₁ and yaw ψ = q₂, contact A at
+// lateral +l with rolling radius r₀ + λy, B at −l with r₀ − λy, λ = Rδ₀/(R − R′). Contact point
+// (x, y) = (Vt ∓ lψ, y ± l), so the creepages are γ_A = −lψ̇/V − λy/r₀ = −γ_B (longitudinal) and
+// γ′ = ẏ/V − ψ (lateral, both wheels). Virtual work of −fγ, −f′γ′: Q_y = −2f′(ẏ/V − ψ),
+// Q_ψ = fl(γ_A − γ_B) = −2fl²ψ̇/V − 2flλy/r₀. The normal reactions W/2 at angles δ₀ ± y/(R − R′)
+// give the lateral resultant −W y/(R − R′). Suspension per side: k₂, d₂ lateral; k₁, d₁
+// longitudinal at ±d (a yaw stiffness 2k₁d²). So P(p)·(y, ψ) = 0 with
+//   P₁₁ = m p² + (2d₂ + 2f′/V) p + 2k₂ + W/(R − R′),   P₁₂ = −2f′,
+//   P₂₁ = 2flλ/r₀,                                     P₂₂ = C p² + (2d₁d² + 2fl²/V) p + 2k₁d².
+// The rigid bogie (Mb, Ib) carries such wheelsets at ±b, whose axles move by y ± bψ: the sums over
+// a = ±b of a and of a² give Q_y = −2f′(2ẏ/V − 2ψ) − 2W y/(R − R′) and
+// Q_ψ = −4fl²ψ̇/V − 4flλy/r₀ − 4f′b²ψ̇/V − 2W b²ψ/(R − R′).
+//
+// Non-dimensional (q₁ = lφ₁, p = (V₀/l)s, V = V₀/w, force row over mV₀²/l, moment row over mV₀²):
+//   G₁₁ = s² + (2d₂l/(mV₀) + 2f′l w/(mV₀²)) s + (2k₂ + W/(R − R′)) l²/(mV₀²),   G₁₂ = −2f′l/(mV₀²),
+//   G₂₁ = 2fl²λ/(r₀mV₀²),   G₂₂ = C/(ml²) s² + (2d₁d²/(mV₀l) + 2fl w/(mV₀²)) s + 2k₁d²/(mV₀²).
+
+fn parsed(text: &str) -> RatFunc {
+    algebra::parse(text).unwrap_or_else(|e| panic!("`{text}`: {e:?}"))
+}
+
+fn assert_matrix(found: &Matrix<RatFunc>, expected: [[&str; 2]; 2], what: &str) {
+    assert_eq!((found.rows(), found.cols()), (2, 2), "{what}: size");
+    for (i, row) in expected.iter().enumerate() {
+        for (k, text) in row.iter().enumerate() {
+            assert_eq!(found.get(i, k), &parsed(text), "{what} entry ({}, {}): expected {text}", i + 1, k + 1);
+        }
+    }
+}
+
+const LAMBDA: &str = "(R*delta0/(R - R_p))";
+
+#[test]
+fn the_paper_wheelset_is_the_equations_of_motion_written_by_hand() {
+    let m = raildyn::wheelset().expect("derives");
+    assert_eq!(m.kind, "wheelset");
+    assert_matrix(
+        &m.physical,
+        [
+            ["m*p^2 + (2*d2 + 2*f_p/V)*p + 2*k2 + W/(R - R_p)", "-2*f_p"],
+            [&format!("2*f*l*{LAMBDA}/r0"), "C*p^2 + (2*d1*d^2 + 2*f*l^2/V)*p + 2*k1*d^2"],
+        ],
+        "P(p)",
+    );
+    assert_matrix(
+        &m.nondimensional,
+        [
+            ["s^2 + (2*d2*l/(m*V0) + 2*f_p*l*w/(m*V0^2))*s + (2*k2 + W/(R - R_p))*l^2/(m*V0^2)", "-2*f_p*l/(m*V0^2)"],
+            [
+                &format!("2*f*l^2*{LAMBDA}/(r0*m*V0^2)"),
+                "C/(m*l^2)*s^2 + (2*d1*d^2/(m*V0*l) + 2*f*l*w/(m*V0^2))*s + 2*k1*d^2/(m*V0^2)",
+            ],
+        ],
+        "G(s, w)",
+    );
+    // Each group is the coefficient its slot names, read off G by hand above.
+    let groups = [
+        ("mu_p", "2*f_p*l/(m*V0^2)".to_owned()),
+        ("zeta2", "2*d2*l/(m*V0)".to_owned()),
+        ("eps2", "2*k2*l^2/(m*V0^2)".to_owned()),
+        ("eps2b", "W*l^2/((R - R_p)*m*V0^2)".to_owned()),
+        ("eps2bb", "(2*k2 + W/(R - R_p))*l^2/(m*V0^2)".to_owned()),
+        ("mu", "2*f*l/(m*V0^2)".to_owned()),
+        ("zeta1", "2*d1*d^2/(m*V0*l)".to_owned()),
+        ("j", "C/(m*l^2)".to_owned()),
+        ("eps1", "2*k1*d^2/(m*V0^2)".to_owned()),
+        // G₂₁ / μ
+        ("alpha", format!("l*{LAMBDA}/r0")),
+    ];
+    assert_eq!(m.groups.len(), groups.len(), "groups: {:?}", m.groups.iter().map(|g| g.name).collect::<Vec<_>>());
+    for (name, value) in &groups {
+        let g = m.group(name).unwrap_or_else(|| panic!("no group {name}"));
+        assert_eq!(g.value, parsed(value), "group {name}");
+    }
+    assert!(m.group("no_such_group").is_none());
+    // G in the groups: the total stiffness eps2bb rather than eps2 + eps2b, and G₂₁ = α μ.
+    let grouped = [["s^2 + (mu_p*w + zeta2)*s + eps2bb", "-mu_p"], ["alpha*mu", "j*s^2 + (mu*w + zeta1)*s + eps1"]];
+    for (i, row) in grouped.iter().enumerate() {
+        for (k, text) in row.iter().enumerate() {
+            let expected = algebra::parse_poly(text).expect("a polynomial");
+            assert_eq!(m.grouped.get(i, k), &expected, "grouped entry ({}, {})", i + 1, k + 1);
+        }
+    }
+    // det G of a 2 × 2 by hand, G₁₁G₂₂ − G₁₂G₂₁, and back in physical quantities.
+    let g = |i: usize, k: usize| RatFunc::from_poly(m.grouped.get(i, k).clone());
+    let det = &(&g(0, 0) * &g(1, 1)) - &(&g(0, 1) * &g(1, 0));
+    assert_eq!(RatFunc::from_poly(m.characteristic_polynomial().expect("det")), det);
+    let physical_det = &(m.nondimensional.get(0, 0) * m.nondimensional.get(1, 1))
+        - &(m.nondimensional.get(0, 1) * m.nondimensional.get(1, 0));
+    assert_eq!(m.groups_to_physical(&det).expect("substitutes"), physical_det);
+}
+
+#[test]
+fn the_paper_bogie_is_the_equations_of_motion_written_by_hand() {
+    let m = raildyn::bogie().expect("derives");
+    assert_eq!(m.kind, "bogie");
+    assert_matrix(
+        &m.physical,
+        [
+            ["Mb*p^2 + (2*d2 + 4*f_p/V)*p + 2*k2 + 2*W/(R - R_p)", "-4*f_p"],
+            [
+                &format!("4*f*l*{LAMBDA}/r0"),
+                "Ib*p^2 + (2*d1*d^2 + 4*f*l^2/V + 4*f_p*b^2/V)*p + 2*k1*d^2 + 2*W*b^2/(R - R_p)",
+            ],
+        ],
+        "P(p)",
+    );
+    // The bogie's own groups, read off its G by hand as for the wheelset; the wheelset's keep their values.
+    let own = [
+        ("gamma", "Mb/m"),
+        ("eps2s", "(2*k2 + 2*W/(R - R_p))*l^2/(m*V0^2)"),
+        ("jbar", "Ib/(m*l^2)"),
+        // (s¹w¹ coefficient of G₂₂) / 2
+        ("mubar", "2*(f*l^2 + f_p*b^2)/(l*m*V0^2)"),
+        ("eps1s", "(2*k1*d^2 + 2*W*b^2/(R - R_p))/(m*V0^2)"),
+        ("beta", "b/l"),
+        ("mu_p", "2*f_p*l/(m*V0^2)"),
+        ("zeta2", "2*d2*l/(m*V0)"),
+        ("mu", "2*f*l/(m*V0^2)"),
+        ("zeta1", "2*d1*d^2/(m*V0*l)"),
+    ];
+    for (name, value) in own {
+        let g = m.group(name).unwrap_or_else(|| panic!("no group {name}"));
+        assert_eq!(g.value, parsed(value), "group {name}");
+    }
+    let grouped = [
+        ["gamma*s^2 + (2*mu_p*w + zeta2)*s + eps2s", "-2*mu_p"],
+        ["2*alpha*mu", "jbar*s^2 + (2*mubar*w + zeta1)*s + eps1s"],
+    ];
+    for (i, row) in grouped.iter().enumerate() {
+        for (k, text) in row.iter().enumerate() {
+            let expected = algebra::parse_poly(text).expect("a polynomial");
+            assert_eq!(m.grouped.get(i, k), &expected, "grouped entry ({}, {})", i + 1, k + 1);
+        }
+    }
+}
+
+#[test]
+fn every_contact_geometry_result_is_the_hand_derivation() {
+    // Tangency of the arcs: δ_A, δ_B = δ₀ ± q₁/(R − R′). Rolling radii to first order in q₁:
+    // (R/2)(δ² − δ₀²) = ±Rδ₀q₁/(R − R′) = ±λq₁ (no constant part: r = r₀ in the central position).
+    // Equilibrium N + N′ = W, (N′ − N)l = r₀Q₁: N, N′ = W/2 ∓ r₀Q₁/(2l). The resultant −Wq₁/(R − R′)
+    // is a stiffness W/(R − R′).
+    let mut derivation = Derivation::default();
+    let contact = contact_geometry(&mut derivation).expect("derives");
+    for (name, text) in [
+        ("delta_A", "delta0 + q1/(R - R_p)"),
+        ("delta_B", "delta0 - q1/(R - R_p)"),
+        ("eps", "l/(R - R_p)"),
+        ("r_A - r0", &format!("{LAMBDA}*q1")),
+        ("r_B - r0", &format!("-{LAMBDA}*q1")),
+        ("lambda", LAMBDA),
+        ("N", "W/2 - r0*Q1/(2*l)"),
+        ("N_p", "W/2 + r0*Q1/(2*l)"),
+        ("gravitational stiffness", "W/(R - R_p)"),
+    ] {
+        assert_eq!(derivation.result(name), Some(&parsed(text)), "{name}");
+    }
+    assert_eq!(contact.conicity, parsed(LAMBDA));
+    assert_eq!(contact.eps, parsed("l/(R - R_p)"));
+    assert_eq!(contact.gravitational_stiffness, parsed("W/(R - R_p)"));
+}
