@@ -434,3 +434,133 @@ fn every_contact_geometry_result_is_the_hand_derivation() {
     assert_eq!(contact.eps, parsed("l/(R - R_p)"));
     assert_eq!(contact.gravitational_stiffness, parsed("W/(R - R_p)"));
 }
+
+// ---- The assembled vehicles (model.rs builders) against P(p) written out by hand ----
+//
+// A connection between an upper body (y_u, ψ_u) and a lower body (y, ψ), attached at x on the upper
+// body, is a pair of lateral springs and dampers (k_y, c_y per side) on the deflection y − y_u − xψ_u
+// and a pair of longitudinal ones (k_x, c_x) at ±h on ±h(ψ_u − ψ). With K = k_y + c_y p and
+// X = k_x + c_x p its part of P(p) is 2K on the lateral deflection squared and 2h²X on the yaw
+// difference squared: ∂²/∂y² = 2K, ∂²/∂y∂y_u = −2K, ∂²/∂y∂ψ_u = −2xK, ∂²/∂ψ_u² gains 2x²K + 2h²X,
+// ∂²/∂ψ∂ψ_u = −2h²X. A wheelset adds its own rail terms (the paper wheelset's, above). Every
+// vehicle here is symmetric, so the couplings at +x and −x cancel on the diagonal but not off it.
+
+/// `P(p)` of `n` coordinates with the entries given as text, all others zero.
+fn sparse(n: usize, entries: &[(usize, usize, String)]) -> Matrix<RatFunc> {
+    let mut m: Matrix<RatFunc> = Matrix::zeros(n, n);
+    for (i, k, text) in entries {
+        assert!(m.get(*i, *k).is_zero(), "entry ({i}, {k}) given twice");
+        m.set(*i, *k, parsed(text));
+    }
+    m
+}
+
+/// The rows of a wheelset whose coordinates are `w`, `w + 1`, in the `level` suspension of the body
+/// whose coordinates are `u`, `u + 1`, attached there at `x`.
+fn wheelset_rows(w: usize, u: usize, x: &str, level: &str) -> Vec<(usize, usize, String)> {
+    let (k, h2x) = (format!("(ky_{level} + cy_{level}*p)"), format!("h_{level}^2*(kx_{level} + cx_{level}*p)"));
+    vec![
+        (w, w, format!("m*p^2 + 2*f_p/V*p + W/(R - R_p) + 2*{k}")),
+        (w, w + 1, "-2*f_p".into()),
+        (w, u, format!("-2*{k}")),
+        (w, u + 1, format!("-2*({x})*{k}")),
+        (w + 1, w, format!("2*f*l*{LAMBDA}/r0")),
+        (w + 1, w + 1, format!("C*p^2 + 2*f*l^2/V*p + 2*{h2x}")),
+        (w + 1, u + 1, format!("-2*{h2x}")),
+    ]
+}
+
+fn assert_rows(found: &Matrix<RatFunc>, expected: &Matrix<RatFunc>, rows: std::ops::Range<usize>, what: &str) {
+    assert_eq!((found.rows(), found.cols()), (expected.rows(), expected.cols()), "{what}: size");
+    for i in rows {
+        for k in 0..expected.cols() {
+            assert_eq!(found.get(i, k), expected.get(i, k), "{what}: entry ({i}, {k})");
+        }
+    }
+}
+
+#[test]
+fn the_two_axle_vehicle_is_its_body_and_wheelsets_at_plus_and_minus_a() {
+    let model = raildyn::two_axle_vehicle().expect("derives");
+    assert_eq!(model.kind, "two_axle_vehicle");
+    let (k, x) = ("(ky_p + cy_p*p)", "(kx_p + cx_p*p)");
+    let mut entries = vec![
+        (0, 0, format!("m_c*p^2 + 4*{k}")),
+        (0, 2, format!("-2*{k}")),
+        (0, 4, format!("-2*{k}")),
+        (1, 1, format!("I_c*p^2 + 4*a^2*{k} + 4*h_p^2*{x}")),
+        (1, 2, format!("-2*a*{k}")),
+        (1, 3, format!("-2*h_p^2*{x}")),
+        (1, 4, format!("2*a*{k}")),
+        (1, 5, format!("-2*h_p^2*{x}")),
+    ];
+    entries.extend(wheelset_rows(2, 0, "a", "p"));
+    entries.extend(wheelset_rows(4, 0, "-a", "p"));
+    assert_rows(&model.physical, &sparse(6, &entries), 0..6, "two-axle vehicle");
+    let ids: Vec<&str> = model.derivation.steps.iter().map(|s| s.id).collect();
+    assert_eq!(&ids[4..], ["TA-CREEPAGES", "TA-RAIL-FORCES", "TA-LAGRANGE", "TA-PHYSICAL-MATRIX"]);
+}
+
+#[test]
+fn the_flexible_bogie_is_its_frame_and_wheelsets_at_plus_and_minus_b() {
+    let model = raildyn::flexible_bogie().expect("derives");
+    assert_eq!(model.kind, "flexible_bogie");
+    let (k, x) = ("(ky_p + cy_p*p)", "(kx_p + cx_p*p)");
+    let (ks, xs) = ("(ky_s + cy_s*p)", "(kx_s + cx_s*p)");
+    let mut entries = vec![
+        (0, 0, format!("m_f*p^2 + 4*{k} + 2*{ks}")),
+        (0, 2, format!("-2*{k}")),
+        (0, 4, format!("-2*{k}")),
+        (1, 1, format!("I_f*p^2 + 4*b^2*{k} + 4*h_p^2*{x} + 2*h_s^2*{xs}")),
+        (1, 2, format!("-2*b*{k}")),
+        (1, 3, format!("-2*h_p^2*{x}")),
+        (1, 4, format!("2*b*{k}")),
+        (1, 5, format!("-2*h_p^2*{x}")),
+    ];
+    entries.extend(wheelset_rows(2, 0, "b", "p"));
+    entries.extend(wheelset_rows(4, 0, "-b", "p"));
+    assert_rows(&model.physical, &sparse(6, &entries), 0..6, "flexible bogie");
+    let ids: Vec<&str> = model.derivation.steps.iter().map(|s| s.id).collect();
+    assert_eq!(&ids[4..], ["FB-CREEPAGES", "FB-RAIL-FORCES", "FB-LAGRANGE", "FB-PHYSICAL-MATRIX"]);
+    assert_eq!(model.coordinate(1), ("psi_f".into(), "bogie frame".into()));
+    assert_eq!(model.coordinate(4), ("y_w2".into(), "trailing wheelset".into()));
+}
+
+#[test]
+fn the_bogie_vehicle_is_its_body_frames_at_plus_and_minus_a_and_wheelsets_at_plus_and_minus_b() {
+    let model = raildyn::bogie_vehicle().expect("derives");
+    assert_eq!(model.kind, "bogie_vehicle");
+    let (k, x) = ("(ky_p + cy_p*p)", "(kx_p + cx_p*p)");
+    let (ks, xs) = ("(ky_s + cy_s*p)", "(kx_s + cx_s*p)");
+    let mut entries = vec![
+        (0, 0, format!("m_c*p^2 + 4*{ks}")),
+        (0, 2, format!("-2*{ks}")),
+        (0, 4, format!("-2*{ks}")),
+        (1, 1, format!("I_c*p^2 + 4*a^2*{ks} + 4*h_s^2*{xs}")),
+        (1, 2, format!("-2*a*{ks}")),
+        (1, 3, format!("-2*h_s^2*{xs}")),
+        (1, 4, format!("2*a*{ks}")),
+        (1, 5, format!("-2*h_s^2*{xs}")),
+    ];
+    // Frame f1 (coordinates 2, 3) at +a with wheelsets w1, w2 (6, 8); f2 (4, 5) at −a with w3, w4 (10, 12).
+    for (frame, sign, wheelsets) in [(2, "", [6, 8]), (4, "-", [10, 12])] {
+        entries.extend([
+            (frame, 0, format!("-2*{ks}")),
+            (frame, 1, format!("-2*({sign}a)*{ks}")),
+            (frame, frame, format!("m_f*p^2 + 2*{ks} + 4*{k}")),
+            (frame, wheelsets[0], format!("-2*{k}")),
+            (frame, wheelsets[1], format!("-2*{k}")),
+            (frame + 1, 1, format!("-2*h_s^2*{xs}")),
+            (frame + 1, frame + 1, format!("I_f*p^2 + 2*h_s^2*{xs} + 4*b^2*{k} + 4*h_p^2*{x}")),
+            (frame + 1, wheelsets[0], format!("-2*b*{k}")),
+            (frame + 1, wheelsets[0] + 1, format!("-2*h_p^2*{x}")),
+            (frame + 1, wheelsets[1], format!("2*b*{k}")),
+            (frame + 1, wheelsets[1] + 1, format!("-2*h_p^2*{x}")),
+        ]);
+        entries.extend(wheelset_rows(wheelsets[0], frame, "b", "p"));
+        entries.extend(wheelset_rows(wheelsets[1], frame, "-b", "p"));
+    }
+    assert_rows(&model.physical, &sparse(14, &entries), 0..14, "bogie vehicle");
+    let ids: Vec<&str> = model.derivation.steps.iter().map(|s| s.id).collect();
+    assert_eq!(&ids[4..], ["BV-CREEPAGES", "BV-RAIL-FORCES", "BV-LAGRANGE", "BV-PHYSICAL-MATRIX"]);
+}
