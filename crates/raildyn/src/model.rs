@@ -735,3 +735,47 @@ pub fn paper_physical(kind: &str) -> Result<PhysicalModel, ModelError> {
         _ => derive_physical(bogie_assembly()),
     }
 }
+
+/// Checks written for mutants that survived `cargo mutants` (docs/mutation-testing.md): the private
+/// group matching and the grouping check, on cases worked by hand.
+#[cfg(test)]
+mod mutation_kills {
+    use super::*;
+
+    fn group(name: &'static str, value: &str) -> Group {
+        Group { name, value: algebra::parse(value).expect("parses"), defined_by: String::new() }
+    }
+
+    fn poly(text: &str) -> Poly {
+        algebra::parse_poly(text).expect("a polynomial")
+    }
+
+    #[test]
+    fn a_coefficient_is_written_as_a_multiple_a_product_or_a_sum_of_groups() {
+        let groups = [group("g", "x/z"), group("h", "y")];
+        let express = |text: &str| express_in_groups(&algebra::parse(text).expect("parses"), &groups);
+        assert_eq!(express("3/2"), Some(poly("3/2")));
+        for k in ["1", "-1", "2", "-2", "4", "-4"] {
+            assert_eq!(express(&format!("{k}*x/z")), Some(poly(&format!("{k}*g"))), "{k} g");
+            assert_eq!(express(&format!("{k}*x*y/z")), Some(poly(&format!("{k}*g*h"))), "{k} g h");
+            assert_eq!(express(&format!("{k}*y^2")), Some(poly(&format!("{k}*h^2"))), "{k} h h");
+        }
+        assert_eq!(express("x/z + y"), Some(poly("g + h")));
+        // Not k g, k g h or g + h with k in {±1, ±2, ±4}.
+        for text in ["3*x/z", "x/z - y", "x/z + 2*y", "x*y", "x^2*y/z^2", "z"] {
+            assert_eq!(express(text), None, "{text}");
+        }
+    }
+
+    #[test]
+    fn a_grouping_that_does_not_reproduce_the_matrix_is_refused() {
+        let model = wheelset().expect("derives");
+        assert!(check_grouping(&model).is_ok());
+        for (i, k) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+            let mut wrong = model.clone();
+            let entry = wrong.grouped.get(i, k) + &Poly::symbol("mu");
+            wrong.grouped.set(i, k, entry);
+            assert!(check_grouping(&wrong).is_err(), "entry ({i}, {k}) changed and accepted");
+        }
+    }
+}
