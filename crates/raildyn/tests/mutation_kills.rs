@@ -347,6 +347,15 @@ fn the_paper_wheelset_is_the_equations_of_motion_written_by_hand() {
         assert_eq!(g.value, parsed(value), "group {name}");
     }
     assert!(m.group("no_such_group").is_none());
+    // Where each is read, as the reports print it (the slot: entry, powers, filter, divisor).
+    for (name, defined_by) in [
+        ("mu_p", "coefficient of s^1 w^1 in entry (1,1)"),
+        ("eps2", "coefficient of s^0 w^0 in entry (1,1), terms containing k2"),
+        ("j", "coefficient of s^2 w^0 in entry (2,2)"),
+        ("alpha", "(coefficient of s^0 w^0 in entry (2,1)) / mu"),
+    ] {
+        assert_eq!(m.group(name).expect("a group").defined_by, defined_by, "{name}");
+    }
     // G in the groups: the total stiffness eps2bb rather than eps2 + eps2b, and G₂₁ = α μ.
     let grouped = [["s^2 + (mu_p*w + zeta2)*s + eps2bb", "-mu_p"], ["alpha*mu", "j*s^2 + (mu*w + zeta1)*s + eps1"]];
     for (i, row) in grouped.iter().enumerate() {
@@ -396,6 +405,11 @@ fn the_paper_bogie_is_the_equations_of_motion_written_by_hand() {
     for (name, value) in own {
         let g = m.group(name).unwrap_or_else(|| panic!("no group {name}"));
         assert_eq!(g.value, parsed(value), "group {name}");
+    }
+    for (name, defined_by) in
+        [("mubar", "(coefficient of s^1 w^1 in entry (2,2)) / 2"), ("gamma", "coefficient of s^2 w^0 in entry (1,1)")]
+    {
+        assert_eq!(m.group(name).expect("a group").defined_by, defined_by, "{name}");
     }
     let grouped = [
         ["gamma*s^2 + (2*mu_p*w + zeta2)*s + eps2s", "-2*mu_p"],
