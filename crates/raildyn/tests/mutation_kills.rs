@@ -308,14 +308,20 @@ const LAMBDA: &str = "(R*delta0/(R - R_p))";
 fn the_paper_wheelset_is_the_equations_of_motion_written_by_hand() {
     let m = raildyn::wheelset().expect("derives");
     assert_eq!(m.kind, "wheelset");
-    assert_matrix(
-        &m.physical,
-        [
-            ["m*p^2 + (2*d2 + 2*f_p/V)*p + 2*k2 + W/(R - R_p)", "-2*f_p"],
-            [&format!("2*f*l*{LAMBDA}/r0"), "C*p^2 + (2*d1*d^2 + 2*f*l^2/V)*p + 2*k1*d^2"],
-        ],
-        "P(p)",
-    );
+    // The step IDs the claims cite (derivations/claims.toml), in the order of the derivation.
+    let ids: Vec<&str> = m.derivation.steps.iter().map(|s| s.id).collect();
+    let contact = ["WS-CONTACT-ANGLE", "WS-ROLLING-RADIUS", "WS-NORMAL-REACTIONS", "WS-GRAVITATIONAL-STIFFNESS"];
+    let rest = ["CREEPAGES", "RAIL-FORCES", "LAGRANGE", "PHYSICAL-MATRIX", "NONDIM", "GROUPS"];
+    assert_eq!(ids[..4], contact);
+    assert_eq!(ids[4..], rest.map(|r| format!("WS-{r}")));
+    let physical = [
+        ["m*p^2 + (2*d2 + 2*f_p/V)*p + 2*k2 + W/(R - R_p)", "-2*f_p"],
+        [&format!("2*f*l*{LAMBDA}/r0"), "C*p^2 + (2*d1*d^2 + 2*f*l^2/V)*p + 2*k1*d^2"],
+    ];
+    assert_matrix(&m.physical, physical.clone(), "P(p)");
+    let general = raildyn::model::paper_physical("wheelset").expect("derives");
+    assert_eq!(general.kind, "wheelset");
+    assert_matrix(&general.physical, physical, "P(p) of paper_physical(\"wheelset\")");
     assert_matrix(
         &m.nondimensional,
         [
@@ -377,17 +383,20 @@ fn the_paper_wheelset_is_the_equations_of_motion_written_by_hand() {
 fn the_paper_bogie_is_the_equations_of_motion_written_by_hand() {
     let m = raildyn::bogie().expect("derives");
     assert_eq!(m.kind, "bogie");
-    assert_matrix(
-        &m.physical,
+    let ids: Vec<&str> = m.derivation.steps.iter().map(|s| s.id).collect();
+    let rest = ["CREEPAGES", "RAIL-FORCES", "LAGRANGE", "PHYSICAL-MATRIX", "NONDIM", "GROUPS"];
+    assert_eq!(ids[4..], rest.map(|r| format!("BG-{r}")));
+    let physical = [
+        ["Mb*p^2 + (2*d2 + 4*f_p/V)*p + 2*k2 + 2*W/(R - R_p)", "-4*f_p"],
         [
-            ["Mb*p^2 + (2*d2 + 4*f_p/V)*p + 2*k2 + 2*W/(R - R_p)", "-4*f_p"],
-            [
-                &format!("4*f*l*{LAMBDA}/r0"),
-                "Ib*p^2 + (2*d1*d^2 + 4*f*l^2/V + 4*f_p*b^2/V)*p + 2*k1*d^2 + 2*W*b^2/(R - R_p)",
-            ],
+            &format!("4*f*l*{LAMBDA}/r0"),
+            "Ib*p^2 + (2*d1*d^2 + 4*f*l^2/V + 4*f_p*b^2/V)*p + 2*k1*d^2 + 2*W*b^2/(R - R_p)",
         ],
-        "P(p)",
-    );
+    ];
+    assert_matrix(&m.physical, physical.clone(), "P(p)");
+    let general = raildyn::model::paper_physical("bogie").expect("derives");
+    assert_eq!(general.kind, "bogie");
+    assert_matrix(&general.physical, physical, "P(p) of paper_physical(\"bogie\")");
     // The bogie's own groups, read off its G by hand as for the wheelset; the wheelset's keep their values.
     let own = [
         ("gamma", "Mb/m"),
