@@ -318,7 +318,7 @@ fn the_paper_wheelset_is_the_equations_of_motion_written_by_hand() {
         ["m*p^2 + (2*d2 + 2*f_p/V)*p + 2*k2 + W/(R - R_p)", "-2*f_p"],
         [&format!("2*f*l*{LAMBDA}/r0"), "C*p^2 + (2*d1*d^2 + 2*f*l^2/V)*p + 2*k1*d^2"],
     ];
-    assert_matrix(&m.physical, physical.clone(), "P(p)");
+    assert_matrix(&m.physical, physical, "P(p)");
     let general = raildyn::model::paper_physical("wheelset").expect("derives");
     assert_eq!(general.kind, "wheelset");
     assert_matrix(&general.physical, physical, "P(p) of paper_physical(\"wheelset\")");
@@ -393,7 +393,7 @@ fn the_paper_bogie_is_the_equations_of_motion_written_by_hand() {
             "Ib*p^2 + (2*d1*d^2 + 4*f*l^2/V + 4*f_p*b^2/V)*p + 2*k1*d^2 + 2*W*b^2/(R - R_p)",
         ],
     ];
-    assert_matrix(&m.physical, physical.clone(), "P(p)");
+    assert_matrix(&m.physical, physical, "P(p)");
     let general = raildyn::model::paper_physical("bogie").expect("derives");
     assert_eq!(general.kind, "bogie");
     assert_matrix(&general.physical, physical, "P(p) of paper_physical(\"bogie\")");
