@@ -2,11 +2,15 @@
 //! 100 s ramp-down of a bogie vehicle (< 1 s).
 
 use criterion::{Criterion, criterion_main};
-use hunting::branch::{BranchSettings, continue_branch};
-use hunting::cycles::{shoot_cycle, shooting_options};
-use hunting::{HuntingVehicle, NonlinearVehicle, RampSettings, linear_critical_speed, ramp_down};
+use hunting::branch::continue_branch;
+use hunting::{HuntingVehicle, NonlinearVehicle, RampSettings, ramp_down};
 use std::hint::black_box;
 use std::path::Path;
+
+mod setup {
+    pub mod wheelset_diagram;
+}
+use setup::wheelset_diagram::{DIAGRAM_POINTS, DiagramStart, wheelset_diagram_start};
 
 fn load(file: &str) -> NonlinearVehicle {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles").join(file);
@@ -15,39 +19,11 @@ fn load(file: &str) -> NonlinearVehicle {
 }
 
 fn bifurcation_diagram(c: &mut Criterion) {
-    let model = load("hunting-wheelset.toml");
-    let (vc, omega) = linear_critical_speed(&model, 1.0, 1000.0).unwrap().unwrap();
-    let (low, high) = (0.5 * vc, 1.3 * vc);
-    let settle = RampSettings {
-        start_speed: high,
-        end_speed: low,
-        rate: 1.0,
-        initial_amplitude: 0.006,
-        settle_time: 40.0 * 2.0 * std::f64::consts::PI / omega,
-        reference_axle: 0,
-        integrator: numeric::Dopri5Options { rtol: 1e-8, atol: 1e-11, ..Default::default() },
-        history_stride: 1000,
-        stop_when_decayed: true,
-    };
-    let settled = ramp_down(&model, &settle).unwrap();
-    let options = shooting_options();
-    let top = shoot_cycle(&model, &settled.settled_state, settled.settled_period.unwrap(), high, 0, &options).unwrap();
-    // 200 cycles by continuation from the top speed down towards V_c, at most 1/200 of the way
-    // per step.
-    let settings = BranchSettings {
-        speed_range: (vc, high),
-        max_speed_step: (high - vc) / 200.0,
-        min_state_amplitude: 0.0,
-        state_scale: top.orbit.initial_state.amax(),
-        period_scale: top.period,
-        max_points: 200,
-        reference_axle: 0,
-        shooting: options.clone(),
-    };
+    let DiagramStart { model, top, settings } = wheelset_diagram_start().unwrap();
     c.bench_function("wheelset bifurcation diagram, 200 speeds", |b| {
         b.iter(|| {
             let branch = continue_branch(&model, &top, false, &settings, "top").unwrap();
-            assert_eq!(branch.points.len(), 200, "{}", branch.end);
+            assert_eq!(branch.points.len(), DIAGRAM_POINTS, "{}", branch.end);
             black_box(branch.points.len())
         })
     });

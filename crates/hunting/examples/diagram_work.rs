@@ -8,16 +8,15 @@
 //! cargo run --release -p hunting --example diagram_work
 //! ```
 
-use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 
-use hunting::branch::{BranchSettings, continue_branch};
-use hunting::cycles::{shoot_cycle, shooting_options};
-use hunting::{HuntingVehicle, NonlinearVehicle, RampSettings, linear_critical_speed, ramp_down};
-use numeric::{
-    Amplitude, BranchStart, ContinuationOptions, ContinuationScales, DMatrix, DVector, VectorField,
-    continue_periodic_orbits,
-};
+use hunting::NonlinearVehicle;
+use hunting::branch::continue_branch;
+use numeric::{DMatrix, VectorField, continue_periodic_orbits};
+
+#[path = "../benches/setup/wheelset_diagram.rs"]
+mod wheelset_diagram;
+use wheelset_diagram::{DiagramStart, wheelset_diagram_start};
 
 /// The vehicle, counting the calls made of it.
 struct Counted<'a> {
@@ -74,59 +73,8 @@ fn cpu_seconds() -> Option<f64> {
 }
 
 fn main() -> Result<(), String> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/hunting-wheelset.toml");
-    let file = HuntingVehicle::from_file(&path).map_err(|e| e.to_string())?;
-    let model = NonlinearVehicle::new(&file.vehicle, file.nonlinear.nonlinearity).map_err(|e| e.to_string())?;
-    let (vc, omega) =
-        linear_critical_speed(&model, 1.0, 1000.0).map_err(|e| e.to_string())?.ok_or("no linear critical speed")?;
-    // The benchmark's start: settled at 1.3 V_c, then shot.
-    let (low, high) = (0.5 * vc, 1.3 * vc);
-    let settle = RampSettings {
-        start_speed: high,
-        end_speed: low,
-        rate: 1.0,
-        initial_amplitude: 0.006,
-        settle_time: 40.0 * 2.0 * std::f64::consts::PI / omega,
-        reference_axle: 0,
-        integrator: numeric::Dopri5Options { rtol: 1e-8, atol: 1e-11, ..Default::default() },
-        history_stride: 1000,
-        stop_when_decayed: true,
-    };
-    let settled = ramp_down(&model, &settle)?;
-    let shooting = shooting_options();
-    let period = settled.settled_period.ok_or("the settled motion has no period")?;
-    let top = shoot_cycle(&model, &settled.settled_state, period, high, 0, &shooting)?;
-    // The continuation options `hunting::branch::continue_branch` builds from the benchmark's settings.
-    let max_step = 1.0 / 200.0;
-    let options = ContinuationOptions {
-        shooting: shooting.clone(),
-        initial_step: 0.25 * max_step,
-        min_step: 1e-4 * max_step,
-        max_step,
-        target_iterations: 4,
-        parameter_range: (vc, high),
-        amplitude_range: (0.0, f64::INFINITY),
-        max_points: 200,
-        scales: ContinuationScales { state: top.orbit.initial_state.amax(), period: top.period, parameter: high - vc },
-        amplitude: Amplitude::MaxNormAbout(Some(DVector::zeros(top.orbit.initial_state.len()))),
-    };
-    let start = BranchStart::Cycle {
-        state: top.orbit.initial_state.clone(),
-        period: top.period,
-        parameter: top.speed,
-        increasing_parameter: false,
-    };
-    // The benchmark's settings, from which continue_branch builds the options above.
-    let settings = BranchSettings {
-        speed_range: (vc, high),
-        max_speed_step: (high - vc) / 200.0,
-        min_state_amplitude: 0.0,
-        state_scale: top.orbit.initial_state.amax(),
-        period_scale: top.period,
-        max_points: 200,
-        reference_axle: 0,
-        shooting,
-    };
+    let DiagramStart { model, top, settings } = wheelset_diagram_start()?;
+    let (start, options) = settings.continuation(&top, false);
     // With the argument `branch`, only what the benchmark times (for a profiler).
     if std::env::args().nth(1).as_deref() == Some("branch") {
         let branch = continue_branch(&model, &top, false, &settings, "top")?;

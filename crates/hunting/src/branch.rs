@@ -249,6 +249,37 @@ pub struct BranchSettings {
     pub shooting: ShootingOptions,
 }
 
+impl BranchSettings {
+    /// The start and the options of numeric's continuation that [`continue_branch`] runs from the
+    /// cycle `start` towards increasing (`increasing_speed`) or decreasing speed: the largest
+    /// arclength step is [`max_speed_step`](Self::max_speed_step) over the range's width, the
+    /// first a quarter of it and the smallest 10⁻⁴ of it, four corrector iterations are aimed at,
+    /// and the amplitude that ends a branch is the state's max-norm about zero.
+    pub fn continuation(&self, start: &Cycle, increasing_speed: bool) -> (BranchStart, ContinuationOptions) {
+        let width = self.speed_range.1 - self.speed_range.0;
+        let max_step = self.max_speed_step / width;
+        let options = ContinuationOptions {
+            shooting: self.shooting.clone(),
+            initial_step: 0.25 * max_step,
+            min_step: 1e-4 * max_step,
+            max_step,
+            target_iterations: 4,
+            parameter_range: self.speed_range,
+            amplitude_range: (self.min_state_amplitude, f64::INFINITY),
+            max_points: self.max_points,
+            scales: ContinuationScales { state: self.state_scale, period: self.period_scale, parameter: width },
+            amplitude: Amplitude::MaxNormAbout(Some(DVector::zeros(start.orbit.initial_state.len()))),
+        };
+        let begin = BranchStart::Cycle {
+            state: start.orbit.initial_state.clone(),
+            period: start.period,
+            parameter: start.speed,
+            increasing_parameter: increasing_speed,
+        };
+        (begin, options)
+    }
+}
+
 /// Continues the branch through the cycle `start` towards increasing (`increasing_speed`) or
 /// decreasing speed, through any fold, until it ends (see the module documentation).
 ///
@@ -261,26 +292,7 @@ pub fn continue_branch(
     settings: &BranchSettings,
     origin: &str,
 ) -> Result<Branch, String> {
-    let width = settings.speed_range.1 - settings.speed_range.0;
-    let max_step = settings.max_speed_step / width;
-    let options = ContinuationOptions {
-        shooting: settings.shooting.clone(),
-        initial_step: 0.25 * max_step,
-        min_step: 1e-4 * max_step,
-        max_step,
-        target_iterations: 4,
-        parameter_range: settings.speed_range,
-        amplitude_range: (settings.min_state_amplitude, f64::INFINITY),
-        max_points: settings.max_points,
-        scales: ContinuationScales { state: settings.state_scale, period: settings.period_scale, parameter: width },
-        amplitude: Amplitude::MaxNormAbout(Some(DVector::zeros(start.orbit.initial_state.len()))),
-    };
-    let begin = BranchStart::Cycle {
-        state: start.orbit.initial_state.clone(),
-        period: start.period,
-        parameter: start.speed,
-        increasing_parameter: increasing_speed,
-    };
+    let (begin, options) = settings.continuation(start, increasing_speed);
     let continued = continue_periodic_orbits(vehicle, &begin, &options)
         .map_err(|e| format!("continuing the cycle at V = {}: {e}", sigfig::sig(start.speed, 6)))?;
     let integrator = &settings.shooting.flow.integrator;
