@@ -117,6 +117,38 @@ fn speed_unit(spec: &VehicleSpec) -> (&'static str, &'static str) {
     if spec.units().name() == "si" { ("m", "m/s") } else { ("ft", "ft/s") }
 }
 
+/// The files a run on the vehicle file `file` reads: the file itself and the Δr table or the
+/// wheel and rail profiles its `[wheel_rail]` names (as the reader resolved them).
+pub(crate) fn vehicle_inputs(file: &Path, vehicle: &Vehicle) -> Vec<PathBuf> {
+    use raildyn::wheel_rail::ConicitySource;
+    let mut inputs = vec![file.to_path_buf()];
+    match &vehicle.wheel_rail_sources().conicity {
+        ConicitySource::Given => {}
+        ConicitySource::DeltaR(table) => inputs.push(PathBuf::from(&table.path)),
+        ConicitySource::Profiles(pair) => {
+            inputs.push(PathBuf::from(&pair.wheel_path));
+            inputs.push(PathBuf::from(&pair.rail_path));
+        }
+    }
+    inputs
+}
+
+/// Refuses `--out` (`dir`) or `--json` naming any file of [`vehicle_inputs`].
+pub(crate) fn refuse_overwriting_vehicle_inputs(
+    file: &Path,
+    vehicle: &Vehicle,
+    dir: &Path,
+    json: Option<&Path>,
+) -> Result<(), String> {
+    let inputs = vehicle_inputs(file, vehicle);
+    let inputs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    output::refuse_overwriting_inputs(dir, "--out", &inputs)?;
+    if let Some(path) = json {
+        output::refuse_overwriting_inputs(path, "--json", &inputs)?;
+    }
+    Ok(())
+}
+
 /// The analysis; `Ok(Some(message))` when the methods disagree and the user did not allow it.
 fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     let AnalyzeArgs { file, out, json, sweep, max_speed, min_damping, allow_disagreement } = args;
@@ -151,7 +183,10 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     if let Some(path) = &json {
         output::refuse_overwriting_inputs(path, "--json", &[&file])?;
     }
-    let spec = match Vehicle::from_file(&file).map_err(|e| e.to_string())? {
+    let vehicle = Vehicle::from_file(&file).map_err(|e| e.to_string())?;
+    // The tables and profiles the vehicle file names are inputs too.
+    refuse_overwriting_vehicle_inputs(&file, &vehicle, &dir, json.as_deref())?;
+    let spec = match vehicle {
         Vehicle::Paper(spec) => spec,
         assembly @ Vehicle::Assembly(_) => {
             let run = AssemblyRun { file: &file, dir: &dir, named_by, json: json.as_deref(), sweep: sweep.as_ref() };
@@ -233,7 +268,7 @@ impl ContactSweep {
         if !raildyn::wheel_rail::SWEEPABLE_KEYS.contains(&bare) {
             return Ok(None);
         }
-        let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+        let (text, _) = raildyn::vehicle::read_vehicle_file(file).map_err(|e| e.to_string())?;
         let table: toml::Table = text.parse().map_err(|e| format!("{e}"))?;
         let holder = match table.get("wheel_rail") {
             Some(toml::Value::Table(w)) => w,

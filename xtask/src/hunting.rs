@@ -499,6 +499,8 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
     if let Some(path) = &json {
         output::refuse_overwriting_inputs(path, "--json", &[&file])?;
     }
+    // The tables and profiles the vehicle file names are inputs too.
+    crate::analyze::refuse_overwriting_vehicle_inputs(&file, &vehicle.vehicle, &dir, json.as_deref())?;
     let units = if vehicle.vehicle.units().name() == "si" { ("m", "m/s") } else { ("ft", "ft/s") };
     let s = study(&vehicle).map_err(|e| format!("{}: {e}", file.display()))?;
     let render = |c: &charts::Chart| render_svg(c).map_err(|e| e.to_string());

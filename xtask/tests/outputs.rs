@@ -176,6 +176,44 @@ fn analyze_never_writes_over_its_input() {
     assert_eq!(fs::read(dir.join(vehicle)).expect("vehicle"), before, "the vehicle file was changed");
 }
 
+/// The Δr table and the profiles a vehicle file names are inputs of `analyze` and `hunting` too.
+#[test]
+fn no_run_writes_over_the_tables_and_profiles_its_vehicle_names() {
+    let dir = copied_workspace("referenced-inputs");
+    let run = |tool: &str, args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+            .arg(tool)
+            .args(args)
+            .current_dir(&dir)
+            .env_remove("CARGO_MANIFEST_DIR")
+            .output()
+            .expect("xtask runs");
+        (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
+    };
+    let tables = [
+        "vehicles/profiles/worn-synthetic-dr.csv",
+        "vehicles/profiles/s1002-wheel.csv",
+        "vehicles/profiles/60e1-rail.csv",
+    ];
+    let before: Vec<Vec<u8>> = tables.iter().map(|t| fs::read(dir.join(t)).expect("table")).collect();
+    let cases: [(&str, &str, &str, &str); 6] = [
+        ("analyze", "vehicles/worn-wheelset-dr.toml", "--json", tables[0]),
+        ("analyze", "vehicles/s1002-60e1-wheelset.toml", "--json", tables[1]),
+        ("analyze", "vehicles/s1002-60e1-wheelset.toml", "--json", tables[2]),
+        ("analyze", "vehicles/worn-wheelset-dr.toml", "--out", "vehicles/profiles"),
+        ("hunting", "vehicles/hunting-s1002-wheelset.toml", "--json", tables[1]),
+        ("hunting", "vehicles/hunting-s1002-wheelset.toml", "--out", "vehicles/profiles"),
+    ];
+    for (tool, vehicle, option, path) in cases {
+        let (code, err) = run(tool, &[vehicle, option, path]);
+        assert_eq!(code, 1, "{tool} {vehicle} {option} {path}: {err}");
+        assert!(err.contains(option) && err.contains("input of this run"), "{tool} {vehicle} {option} {path}: {err}");
+    }
+    for (table, before) in tables.iter().zip(&before) {
+        assert_eq!(&fs::read(dir.join(table)).expect("table"), before, "{table} was changed");
+    }
+}
+
 #[test]
 fn analyze_replaces_its_own_report_folder_whole_and_refuses_others() {
     let dir = copied_workspace("analyze-folder");
