@@ -171,13 +171,30 @@ fn parse(text: &str, name: &str) -> Result<ContactFile, String> {
     })
 }
 
+/// The text of a contact file and its name for messages; a file larger than a vehicle file may be
+/// ([`raildyn::vehicle::MAX_FILE_BYTES`]) is refused before it is read (it may be a device or a log).
+fn read_contact_file(file: &Path) -> Result<(String, String), String> {
+    let name = file.display().to_string();
+    let limit = raildyn::vehicle::MAX_FILE_BYTES;
+    if let Ok(meta) = std::fs::metadata(file)
+        && meta.is_file()
+        && meta.len() > limit as u64
+    {
+        return Err(format!(
+            "{name}: the file is {} bytes; a contact file is at most {limit} bytes (one contact needs a few hundred)",
+            meta.len()
+        ));
+    }
+    let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {name}: {e}"))?;
+    Ok((text, name))
+}
+
 /// Runs the command: prints the results and, with `json`, writes them.
 pub fn run(file: &Path, json: Option<&Path>) -> Result<bool, String> {
     if let Some(path) = json {
         crate::output::refuse_overwriting_inputs(path, "--json", &[file])?;
     }
-    let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {}: {e}", file.display()))?;
-    let name = file.display().to_string();
+    let (text, name) = read_contact_file(file)?;
     let parsed = parse(&text, &name)?;
     let s = parsed.contact.solve().map_err(|e| format!("{name}: {e}"))?;
     let units = parsed.units;

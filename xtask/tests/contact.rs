@@ -153,3 +153,15 @@ fn coned_tread_and_two_materials() {
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     assert!(j.unwrap()["poisson_ratio"].as_f64().unwrap() < 0.3);
 }
+
+/// A contact file larger than any contact needs is refused before it is read, with its size.
+#[test]
+fn an_oversized_contact_file_is_refused_unread() {
+    let dir = scratch("oversized");
+    let text = format!("{IMPERIAL}# {}\n", "x".repeat(2 << 20));
+    let (run, json) = json_of(&dir, "oversized", &text);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("oversized.toml") && stderr.contains("bytes; a contact file is at most"), "{stderr}");
+    assert!(json.is_none(), "a JSON file was written");
+}
