@@ -5,10 +5,13 @@
 //!   under `derivations/` and compares the results with the golden snapshots
 //!   under `golden/`. Exit 0 when everything matches the golden state (a
 //!   discrepancy with the paper is a finding, not a failure); 1 on any drift,
-//!   stale report or check that failed to run. `--check` never writes.
+//!   stale report or check that failed to run. `--check` writes nothing but
+//!   the `--json` file, if one is asked for.
 //! * `cargo xtask analyze FILE [--out DIR] [--json FILE] [--sweep PARAM=START:STOP:N]
 //!   [--max-speed V] [--min-damping RATIO] [--allow-disagreement]` — the verified theory applied
 //!   to a vehicle file (see `analyze.rs`, which also documents the exit statuses).
+//! * `cargo xtask conicity DR.csv [--out DIR] [--json FILE]` — the equivalent conicity of a Δr
+//!   table by EN 15302 (see `conicity.rs`).
 //! * `cargo xtask contact FILE [--json FILE]` — Hertz's contact ellipse and
 //!   Kalker's creep coefficients for one wheel–rail contact file.
 //! * `cargo xtask contact-geometry WHEEL.csv RAIL.csv --gauge MM --inclination 1:N --back-to-back MM
@@ -46,7 +49,7 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
-    /// Analyse a vehicle file (wheelset or bogie, SI or imperial).
+    /// Analyse a vehicle file of any kind (wheelset, bogie, flexible_bogie, two_axle_vehicle, bogie_vehicle; SI or imperial).
     Analyze(analyze::AnalyzeArgs),
     /// Hertz's contact ellipse and Kalker's creep coefficients for one wheel–rail contact file.
     Contact {

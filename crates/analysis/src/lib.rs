@@ -3,8 +3,10 @@
 //! ([`AssemblyAnalyzer`]) — with one result type for every kind ([`Analysis`]).
 //!
 //! This crate owns the analysis of a user's vehicle file and its report; it depends on the
-//! physics (`raildyn`), the numerics (`numeric`) and the chart drawing (`charts`), never on the
-//! paper's claims ledger: nothing here knows what the paper printed.
+//! physics (`raildyn`, with `algebra` for its symbolic side), the numerics (`numeric`), the chart
+//! drawing (`charts`) and the number formatting (`sigfig`), never on the paper's claims ledger:
+//! nothing here knows what the paper printed. It assumes a vehicle that raildyn's readers have
+//! validated and raildyn's linear model (straight track, constant speed, linear creep).
 //!
 //! [`Analyzer::new`] derives the model once (symbolically): the Hurwitz coefficients and minors
 //! of the damped model as polynomials in `w = V₀/V` with group coefficients, `Δ₃`'s derivatives

@@ -10,7 +10,18 @@
 //! * [`geometry`]: the optional nonlinear wheel–rail geometry, `Δr(y)` and the gravitational
 //!   force from the contact angles of a profile pair (crate `profile`), interpolated monotonically;
 //! * [`families`]: every Hopf point of the equilibrium and which linear mode's family a cycle
-//!   belongs to.
+//!   belongs to;
+//! * [`file`] (the `[nonlinear]` table), [`hopf`] (the Hopf type by averaging and Kuznetsov's
+//!   l₁), [`cycles`] (shooting, amplitude, energy balance), [`branch`] (continuation through folds
+//!   and grazings), [`ramp`] (ramp-downs), [`study`] (the whole study) and [`figures`].
+//!
+//! Assumptions (raildyn's, see [`model`], except the linearity of the creep law, the absence of
+//! the flange and, with profiles, the linearity of the geometry): small displacements and yaw, no
+//! spin creep, no roll degree of freedom; the contact points stay at `±l` on the rails; the creep
+//! forces are horizontal, and each wheel carries half the axle load (`N = W/2`) for the friction
+//! limit `μN`; flange contact is a lateral spring `k_f` beyond the flangeway clearance `δ`; the
+//! track is straight, rigid and level. The equations are those of a constant speed; a ramp-down
+//! varies `V` in them slowly with time.
 
 pub mod branch;
 pub mod creep;

@@ -2,6 +2,12 @@
 //! verdicts with their diagnoses, the derivation reports and the paper's figures
 //! (drawn with the `charts` crate).
 //!
+//! It owns everything that knows what the paper printed, and nothing else: the printed
+//! statements live only in `derivations/claims.toml` (the "printed" side of every comparison)
+//! and the vehicle files (the paper's input data); the computed side always comes from the
+//! physics below (`raildyn`, `contact`, `numeric`). A claim's tolerance comes from its printed
+//! precision ("94.9" claims ±0.05).
+//!
 //! [`run`] reads `derivations/claims.toml`, derives the models, builds the
 //! example parameter sets from `vehicles/`, checks every claim and returns a
 //! [`Verification`]; [`report`] turns it into the checked-in Markdown reports.

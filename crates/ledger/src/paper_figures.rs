@@ -64,7 +64,7 @@ pub fn fig4(ctx: &Context) -> Result<String, String> {
     let vc = vc_ft_s(ctx, b).ok_or("no critical speed")? / b["V0"];
     let nu = compute(&ctx.symbolic, "wheelset", "critical_frequency", b)?.value * 2.0 * std::f64::consts::PI * b["l"]
         / b["V0"];
-    chart = chart.with_marker(Marker::new(format!("critical: v_c = {:.4}", vc), 0.0, nu));
+    chart = chart.with_marker(Marker::new(format!("critical: v_c = {}", sigfig::sig(vc, 4)), 0.0, nu));
     render_svg(&chart).map_err(|e| e.to_string())
 }
 

@@ -1,13 +1,15 @@
-//! Floating-point numerics for linear time-invariant systems: the
-//! workbench's independent numeric witness.
+//! Floating-point numerics for dynamical systems: the workbench's independent
+//! numeric witness.
 //!
-//! This crate knows linear systems, not railways. It owns:
+//! This crate knows dynamical systems, linear and nonlinear, not railways. It
+//! assumes real, finite data (checked: NaN and ∞ are refused) and double
+//! precision throughout. It owns:
 //!
 //! * **State matrices** — `M q'' + C q' + K q = 0` ([`SecondOrderSystem`])
 //!   and general matrix polynomials `P(s) = Σ A_k s^k` ([`PolynomialMatrix`],
 //!   [`companion_matrix`]) turned into first-order form `x' = A x`;
 //! * **Eigen-analysis** — sorted eigenvalues ([`eigenvalues`], with a
-//!   stack-allocated Francis QR for `n ≤ 8`), right eigenvectors by inverse
+//!   stack-allocated balanced Hessenberg/Francis QR up to `n = 32`), right eigenvectors by inverse
 //!   iteration ([`eigenvector`]) and mode shapes as amplitude ratios and
 //!   phase angles ([`mode_shape`]);
 //! * **Critical-parameter search** — every zero crossing of
