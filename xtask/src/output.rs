@@ -59,6 +59,17 @@ fn write_temporary(path: &Path, contents: &[u8]) -> Result<PathBuf, String> {
     if path.is_dir() {
         return Err(format!("cannot write {}: it is a folder", path.display()));
     }
+    // A rename would replace a link, FIFO or device node itself (`--json /dev/stdout`), not write
+    // through it.
+    if let Ok(meta) = fs::symlink_metadata(path)
+        && !meta.file_type().is_file()
+    {
+        return Err(format!(
+            "cannot write {}: it is not a regular file (a link, FIFO or device); outputs are written whole to a \
+             temporary and renamed into place, so name a regular file or a new one",
+            path.display()
+        ));
+    }
     let temporary = temporary_beside(path, "tmp");
     let written = fs::File::create_new(&temporary).and_then(|mut f| {
         f.write_all(contents)?;
@@ -207,6 +218,26 @@ mod tests {
         let _ = fs::remove_dir_all(&dir);
         fs::create_dir_all(&dir).expect("scratch folder");
         dir
+    }
+
+    #[test]
+    fn a_link_or_fifo_is_never_replaced_by_a_file() {
+        let dir = scratch("special");
+        let target = dir.join("target.json");
+        fs::write(&target, "kept").expect("target");
+        let link = dir.join("link.json");
+        std::os::unix::fs::symlink(&target, &link).expect("symlink");
+        let e = write_file(&link, "new").unwrap_err();
+        assert!(e.contains("not a regular file") && e.contains("link.json"), "{e}");
+        assert!(fs::symlink_metadata(&link).expect("link").file_type().is_symlink(), "the link was replaced");
+        assert_eq!(fs::read_to_string(&target).expect("target"), "kept");
+        let fifo = dir.join("fifo.json");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status().expect("mkfifo runs");
+        assert!(made.success());
+        let e = write_file(&fifo, "new").unwrap_err();
+        assert!(e.contains("not a regular file"), "{e}");
+        assert!(!fs::symlink_metadata(&fifo).expect("fifo").file_type().is_file(), "the FIFO was replaced");
+        assert_eq!(fs::read_dir(&dir).expect("dir").count(), 3, "a temporary was left");
     }
 
     #[test]
