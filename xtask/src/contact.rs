@@ -185,8 +185,13 @@ fn read_contact_file(file: &Path) -> Result<(String, String), String> {
             meta.len()
         ));
     }
-    let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {name}: {e}"))?;
-    Ok((text, name))
+    match profile::read_bounded(file, limit as u64) {
+        Ok(Some(text)) => Ok((text, name)),
+        Ok(None) => {
+            Err(format!("{name}: the file holds more than {limit} bytes; a contact file is at most {limit} bytes"))
+        }
+        Err(e) => Err(format!("cannot read {name}: {e}")),
+    }
 }
 
 /// Runs the command: prints the results and, with `json`, writes them.
@@ -204,29 +209,29 @@ pub fn run(file: &Path, json: Option<&Path>) -> Result<bool, String> {
     let moment = format!("{force} {length}");
     let h = &s.ellipse;
     let sig = |x: f64| sigfig::sig(x, 6);
-    println!("{name} ({units} units)");
-    println!("  semi-axis a (rolling)      {} {length}", sig(h.semi_axis_a));
-    println!("  semi-axis b (transverse)   {} {length}", sig(h.semi_axis_b));
-    println!("  a/b                        {}", sig(h.ratio()));
-    println!("  maximum pressure           {} {pressure}", sig(h.maximum_pressure));
-    println!("  approach                   {} {length}", sig(h.approach));
+    say!("{name} ({units} units)");
+    say!("  semi-axis a (rolling)      {} {length}", sig(h.semi_axis_a));
+    say!("  semi-axis b (transverse)   {} {length}", sig(h.semi_axis_b));
+    say!("  a/b                        {}", sig(h.ratio()));
+    say!("  maximum pressure           {} {pressure}", sig(h.maximum_pressure));
+    say!("  approach                   {} {length}", sig(h.approach));
     let k = &s.creep.coefficients;
-    println!(
+    say!(
         "  Kalker (nu = {}): C11 = {}, C22 = {}, C23 = {}",
         sigfig::sig(s.poisson_ratio, 4),
         sigfig::sig(k.c11, 4),
         sigfig::sig(k.c22, 4),
         sigfig::sig(k.c23, 4)
     );
-    println!("  f11 (longitudinal)         {} {force}", sig(s.creep.f11));
-    println!("  f22 (lateral)              {} {force}", sig(s.creep.f22));
-    println!("  f23 (lateral/spin)         {} {moment}", sig(s.creep.f23));
-    println!("  f33 (spin)                 not available: Kalker's C33 column is not in the cited table");
+    say!("  f11 (longitudinal)         {} {force}", sig(s.creep.f11));
+    say!("  f22 (lateral)              {} {force}", sig(s.creep.f22));
+    say!("  f23 (lateral/spin)         {} {moment}", sig(s.creep.f23));
+    say!("  f33 (spin)                 not available: Kalker's C33 column is not in the cited table");
     // For comparison: Vermeulen and Johnson's approximate theory on the same ellipse.
     let vj = ::contact::johnson::creep_functions(h.ratio(), s.poisson_ratio).map_err(|e| format!("{name}: {e}"))?;
     let vj_scale = std::f64::consts::PI * h.semi_axis_a * h.semi_axis_b * s.shear_modulus;
     let (vj_f11, vj_f22) = (vj_scale / vj.phi, vj_scale / vj.psi);
-    println!(
+    say!(
         "  Vermeulen-Johnson (approximate, for comparison): Phi = {}, psi1 = {}, f11 = {} {force}, f22 = {} {force}",
         sigfig::sig(vj.phi, 4),
         sigfig::sig(vj.psi, 4),
@@ -261,7 +266,7 @@ pub fn run(file: &Path, json: Option<&Path>) -> Result<bool, String> {
         });
         let text = serde_json::to_string_pretty(&j).map_err(|e| e.to_string())?;
         crate::output::write_file(path, &(text + "\n"))?;
-        println!("  wrote {}", path.display());
+        say!("  wrote {}", path.display());
     }
     Ok(true)
 }

@@ -165,3 +165,15 @@ fn an_oversized_contact_file_is_refused_unread() {
     assert!(stderr.contains("oversized.toml") && stderr.contains("bytes; a contact file is at most"), "{stderr}");
     assert!(json.is_none(), "a JSON file was written");
 }
+
+/// `/dev/zero` reports a size of 0 and never ends: it is read only up to the limit.
+#[test]
+fn an_endless_contact_file_is_refused_after_the_limit() {
+    if !std::path::Path::new("/dev/zero").exists() {
+        return;
+    }
+    let run = xtask(&["contact", "/dev/zero"]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("holds more than 1048576 bytes"), "{stderr}");
+}

@@ -56,4 +56,4 @@ mod table;
 
 pub use conicity::{ConicityCurve, ConicityError, ConicityPoint, EquivalentConicity, Motion, klingel_wavelength};
 pub use delta_r::DeltaR;
-pub use table::InputError;
+pub use table::{InputError, read_bounded};

@@ -20,6 +20,22 @@ use std::path::Path;
 /// Largest table file read, in bytes: a profile or Δr table needs a few kilobytes.
 pub const MAX_TABLE_BYTES: u64 = 1 << 20;
 
+/// The text of the file at `path`, or `None` when it holds more than `max_bytes` bytes. At most
+/// `max_bytes + 1` bytes are read, whatever the file is: a device such as `/dev/zero` reports a
+/// size of 0 and never ends, so its reported size cannot bound the read.
+///
+/// # Errors
+/// The file cannot be opened or read, or is not UTF-8.
+pub fn read_bounded(path: &Path, max_bytes: u64) -> std::io::Result<Option<String>> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)?.take(max_bytes.saturating_add(1)).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > max_bytes {
+        return Ok(None);
+    }
+    String::from_utf8(bytes).map(Some).map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))
+}
+
 /// A problem with an input file or text: where it is and what is wrong.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputError {
@@ -77,7 +93,12 @@ pub(crate) fn read(path: &Path, kind: TableKind) -> Result<Table, InputError> {
             meta.len()
         )));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot be read: {e}")))?;
+    let Some(text) = read_bounded(path, MAX_TABLE_BYTES).map_err(|e| fail(format!("cannot be read: {e}")))? else {
+        return Err(fail(format!(
+            "holds more than {MAX_TABLE_BYTES} bytes; a table is read only up to {MAX_TABLE_BYTES} bytes (a profile needs \
+             a few kilobytes)"
+        )));
+    };
     parse(&text, &source, kind)
 }
 

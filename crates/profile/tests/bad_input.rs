@@ -96,3 +96,22 @@ fn profiles_are_refused_the_same_way() {
     let e = Profile::parse("y_mm,z_mm\n0,0\n2,1\n1,0.5\n", "wheel.csv").expect_err("turns back");
     assert_eq!(e.line, Some(4));
 }
+
+/// A device that never ends (`/dev/zero` reports a size of 0) is read only up to the limit and
+/// refused, as a Δr table and as a profile.
+#[test]
+fn an_endless_device_is_refused_after_the_limit() {
+    let zero = std::path::Path::new("/dev/zero");
+    if !zero.exists() {
+        return;
+    }
+    let e = profile::DeltaR::from_file(zero).expect_err("a Δr table of zeros without end");
+    assert!(e.to_string().contains("holds more than 1048576 bytes"), "{e}");
+    let e = profile::contact::Profile::from_file(zero).expect_err("a profile of zeros without end");
+    assert!(e.to_string().contains("holds more than 1048576 bytes"), "{e}");
+    assert_eq!(profile::read_bounded(zero, 10).expect("readable"), None);
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml");
+    let text = std::fs::read_to_string(&here).expect("manifest");
+    assert_eq!(profile::read_bounded(&here, text.len() as u64).expect("readable"), Some(text.clone()));
+    assert_eq!(profile::read_bounded(&here, text.len() as u64 - 1).expect("readable"), None);
+}

@@ -375,8 +375,10 @@ pub fn read_vehicle_file(path: &Path) -> Result<(String, String), VehicleFileErr
     {
         return refuse(ProblemKind::TooLarge { bytes: meta.len() });
     }
-    match std::fs::read_to_string(path) {
-        Ok(text) => Ok((text, file_name)),
+    match profile::read_bounded(path, MAX_FILE_BYTES as u64) {
+        Ok(Some(text)) => Ok((text, file_name)),
+        // A device or a file that grew: more than the limit was there to read.
+        Ok(None) => refuse(ProblemKind::TooLarge { bytes: MAX_FILE_BYTES as u64 + 1 }),
         Err(io_error) => refuse(ProblemKind::Unreadable { message: io_error.to_string() }),
     }
 }
@@ -1270,7 +1272,9 @@ impl fmt::Display for ProblemKind {
             }
             ProblemKind::TooLarge { bytes } => write!(
                 f,
-                "the file is {bytes} bytes; a vehicle file is at most {MAX_FILE_BYTES} bytes (a vehicle needs a few kilobytes)"
+                "the file is {}{bytes} bytes; a vehicle file is at most {MAX_FILE_BYTES} bytes (a vehicle needs a few \
+                 kilobytes)",
+                if *bytes > MAX_FILE_BYTES as u64 + 1 { "" } else { "at least " }
             ),
             ProblemKind::MissingKey { expected } => {
                 write!(f, "missing required key ({expected})")

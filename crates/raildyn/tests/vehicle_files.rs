@@ -356,6 +356,18 @@ fn oversized_files_are_refused_before_parsing() {
     let _ = std::fs::remove_file(&path);
 }
 
+/// `/dev/zero` reports a size of 0 and never ends: it is read only up to the limit.
+#[test]
+fn an_endless_device_is_refused_after_the_limit() {
+    let zero = std::path::Path::new("/dev/zero");
+    if !zero.exists() {
+        return;
+    }
+    let error = VehicleSpec::from_file(zero).expect_err("an endless file");
+    assert!(matches!(error.problems[0].kind, ProblemKind::TooLarge { .. }), "{error}");
+    assert!(error.to_string().contains("is at least 1048577 bytes; a vehicle file is at most"), "{error}");
+}
+
 #[test]
 fn missing_keys_are_reported() {
     let (kind, message) = only_problem_with(&[("k_lateral", None)], "k_lateral");
