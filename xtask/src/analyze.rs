@@ -242,9 +242,9 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
         output::write_file(path, &(j + "\n"))?;
     }
     if let Some(sw) = &sweep {
-        println!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), dir.display());
+        say!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), dir.display());
     }
-    println!("  report: {}", dir.join("report.md").display());
+    say!("  report: {}", dir.join("report.md").display());
     match (&a.disagreement, allow_disagreement) {
         (Some(d), false) => Ok(Some(d.clone())),
         _ => Ok(None),
@@ -373,47 +373,44 @@ fn analyze_assembly(
         output::write_file(path, &(j + "\n"))?;
     }
     if let Some(sw) = run.sweep {
-        println!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), run.dir.display());
+        say!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), run.dir.display());
     }
-    println!("  report: {}", run.dir.join("report.md").display());
+    say!("  report: {}", run.dir.join("report.md").display());
     Ok(a.disagreement.clone())
 }
 
 fn print_assembly_summary(file: &Path, a: &Analysis, speed: &str) {
     let show = |x: Option<f64>, d: usize, u: &str| x.map_or("none".to_owned(), |v| format!("{} {u}", sig(v, d)));
-    println!("{} ({}, {} units)", file.display(), a.model, a.units);
+    say!("{} ({}, {} units)", file.display(), a.model, a.units);
     for line in a.wheel_rail_inputs.summary(sig) {
-        println!("  {line}");
+        say!("  {line}");
     }
-    println!("  critical speed (Hurwitz, exact in speed) {}", show(a.critical_speed, 10, speed));
-    println!("  critical speed (eigenvalues)             {}", show(a.critical_speed_eigen, 10, speed));
+    say!("  critical speed (Hurwitz, exact in speed) {}", show(a.critical_speed, 10, speed));
+    say!("  critical speed (eigenvalues)             {}", show(a.critical_speed_eigen, 10, speed));
     if let Some(d) = &a.disagreement {
-        println!("  methods disagree: {d}");
+        say!("  methods disagree: {d}");
     }
-    println!("  critical frequency                       {}", show(a.critical_frequency_hz, 5, "Hz"));
-    println!(
-        "  critical mode                            {}",
-        a.critical_mode.as_ref().map_or("none", |m| m.name.as_str())
-    );
-    println!(
+    say!("  critical frequency                       {}", show(a.critical_frequency_hz, 5, "Hz"));
+    say!("  critical mode                            {}", a.critical_mode.as_ref().map_or("none", |m| m.name.as_str()));
+    say!(
         "  least damping ratio                      {} (dimensionless, at {})",
         a.minimum_damping_ratio.map_or("none".to_owned(), |z| sig(z, 4)),
         show(a.minimum_damping_speed, 6, speed)
     );
-    println!(
+    say!(
         "  damping ratio below {:<20} {} {}",
         sig(a.min_damping_threshold, 3),
         if a.below_threshold_from_start { "already at the lowest speed analysed," } else { "from" },
         show(a.min_damping_speed, 6, speed)
     );
     if let Some(why) = &a.closed_form {
-        println!("  closed form (eq. 14/42)                  not applicable ({why})");
+        say!("  closed form (eq. 14/42)                  not applicable ({why})");
     }
     if let Some(e) = &a.explanation {
-        println!("  {e}");
+        say!("  {e}");
     }
     if let Some((k, s)) = most_sensitive(a) {
-        println!("  most sensitive parameter                 {k} (S = {}, dimensionless)", sig(s, 4));
+        say!("  most sensitive parameter                 {k} (S = {}, dimensionless)", sig(s, 4));
     }
 }
 
@@ -426,20 +423,20 @@ fn most_sensitive(a: &Analysis) -> Option<(String, f64)> {
 fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
     let show = |x: Option<f64>, d: usize| x.map_or("none".to_owned(), |v| sig(v, d));
     let with_unit = |x: Option<f64>, d: usize, u: &str| x.map_or("none".to_owned(), |v| format!("{} {u}", sig(v, d)));
-    println!("{} ({}, {} units)", file.display(), a.model, a.units);
+    say!("{} ({}, {} units)", file.display(), a.model, a.units);
     for line in a.wheel_rail_inputs.summary(sig) {
-        println!("  {line}");
+        say!("  {line}");
     }
-    println!("  critical speed (Hurwitz)      {}", with_unit(a.critical_speed, 8, speed));
-    println!("  critical speed (eigenvalues)  {}", with_unit(a.critical_speed_eigen, 8, speed));
+    say!("  critical speed (Hurwitz)      {}", with_unit(a.critical_speed, 8, speed));
+    say!("  critical speed (eigenvalues)  {}", with_unit(a.critical_speed_eigen, 8, speed));
     if let Some(d) = &a.disagreement {
-        println!("  methods disagree: {d}");
+        say!("  methods disagree: {d}");
     }
-    println!("  critical frequency            {}", with_unit(a.critical_frequency_hz, 5, "Hz"));
+    say!("  critical frequency            {}", with_unit(a.critical_frequency_hz, 5, "Hz"));
     if let Some(m) = &a.critical_mode {
-        println!("  critical mode                 {}", m.name);
+        say!("  critical mode                 {}", m.name);
     }
-    println!(
+    say!(
         "  closed form (eq. 14/42)       {} (relative error {} against this vehicle{})",
         with_unit(a.approx_critical_speed, 6, speed),
         show(a.approx_relative_error, 2),
@@ -452,28 +449,26 @@ fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
             String::new()
         }
     );
-    println!("  kinematic wavelength          {} {length}", show(a.kinematic_wavelength, 5));
-    println!("  maximum damping ratio (V → 0) {} (dimensionless)", show(a.max_damping_factor, 4));
+    say!("  kinematic wavelength          {} {length}", show(a.kinematic_wavelength, 5));
+    say!("  maximum damping ratio (V → 0) {} (dimensionless)", show(a.max_damping_factor, 4));
     if let (Some(z), Some(v), Some(m)) = (a.minimum_damping_ratio, a.minimum_damping_speed, a.minimum_damping_mode) {
-        println!("  least damping ratio           {} (mode {m}, at {} {speed})", sig(z, 4), sig(v, 6));
+        say!("  least damping ratio           {} (mode {m}, at {} {speed})", sig(z, 4), sig(v, 6));
     }
     match (a.min_damping_speed, a.min_damping_mode) {
-        (Some(v), Some(m)) => println!(
-            "  damping ratio below {:<9} from {} {speed} (mode {m})",
-            sig(a.min_damping_threshold, 3),
-            sig(v, 6)
-        ),
-        _ => println!(
+        (Some(v), Some(m)) => {
+            say!("  damping ratio below {:<9} from {} {speed} (mode {m})", sig(a.min_damping_threshold, 3), sig(v, 6))
+        }
+        _ => say!(
             "  damping ratio below {:<9} not reached up to {} {speed}",
             sig(a.min_damping_threshold, 3),
             show(a.modal_speeds.last().copied(), 4)
         ),
     }
     if let Some(e) = &a.explanation {
-        println!("  {e}");
+        say!("  {e}");
     }
     if let Some((k, s)) = most_sensitive(a) {
-        println!("  most sensitive parameter      {k} (S = {}, dimensionless)", sig(s, 4));
+        say!("  most sensitive parameter      {k} (S = {}, dimensionless)", sig(s, 4));
     }
 }
 

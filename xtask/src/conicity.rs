@@ -166,21 +166,17 @@ pub fn run(file: &Path, json: Option<PathBuf>, out: Option<PathBuf>) -> Result<b
         let text = serde_json::to_string_pretty(&to_json(file, &dr, &curve)).map_err(|e| e.to_string())?;
         output::write_file(path, &(text + "\n"))?;
     }
-    println!("{} ({} points, y = {} … {} mm)", file.display(), dr.y().len(), dr.range().0, dr.range().1);
-    println!("  amplitudes            0.1 … {} mm ({} values)", sig(curve.max_amplitude_mm, 4), curve.points.len());
-    println!("  table ends            {}", curve.table_end);
+    say!("{} ({} points, y = {} … {} mm)", file.display(), dr.y().len(), dr.range().0, dr.range().1);
+    say!("  amplitudes            0.1 … {} mm ({} values)", sig(curve.max_amplitude_mm, 4), curve.points.len());
+    say!("  table ends            {}", curve.table_end);
     for target in [1.0, 2.0, 3.0, 4.0, 5.0] {
         if let Some(p) = curve.points.iter().find(|p| (p.amplitude_mm - target).abs() < 1e-9) {
-            println!(
-                "  tan γe at ŷ = {target} mm     {} (Method 1)   {} (Method 2)",
-                show(p.klingel),
-                show(p.regression)
-            );
+            say!("  tan γe at ŷ = {target} mm     {} (Method 1)   {} (Method 2)", show(p.klingel), show(p.regression));
         }
     }
     if let Some(path) = &json {
-        println!("  json: {}", path.display());
+        say!("  json: {}", path.display());
     }
-    println!("  report: {}", dir.join("report.md").display());
+    say!("  report: {}", dir.join("report.md").display());
     Ok(true)
 }

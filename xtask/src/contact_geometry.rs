@@ -316,10 +316,10 @@ pub fn run(args: ContactGeometryArgs) -> Result<bool, String> {
         let text = serde_json::to_string_pretty(&j).map_err(|e| e.to_string())?;
         output::write_file(path, &(text + "\n"))?;
     }
-    println!("{} on {}", args.wheel.display(), args.rail.display());
+    say!("{} on {}", args.wheel.display(), args.rail.display());
     for m in &results {
         let l = &m.geometry.linear;
-        println!(
+        say!(
             "  {:<10} λ = {}, ε = {}, k_g/W = {} 1/mm, l = {} mm, δ0 = {} rad",
             match m.geometry.mode {
                 Mode::NoRoll => "no roll:",
@@ -336,11 +336,11 @@ pub fn run(args: ContactGeometryArgs) -> Result<bool, String> {
             .iter()
             .map(|(a, v, _)| format!("{} mm: {}", sig(*a, 3), v.map_or("—".to_owned(), |v| sig(v, 4))))
             .collect();
-        println!("             tan γe {}", tg.join(", "));
+        say!("             tan γe {}", tg.join(", "));
     }
     if let Some(path) = &args.json {
-        println!("  json: {}", path.display());
+        say!("  json: {}", path.display());
     }
-    println!("  report: {}", dir.join("report.md").display());
+    say!("  report: {}", dir.join("report.md").display());
     Ok(true)
 }

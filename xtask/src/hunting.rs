@@ -518,37 +518,37 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
         output::write_file(path, &(text + "\n"))?;
     }
     let (_, speed) = units;
-    println!("{} ({}, creep law {})", file.display(), vehicle.vehicle.kind(), s.vehicle.nonlinearity().creep_law);
-    println!("  wheel–rail geometry       {}", geometry_words(s.vehicle.geometry()));
-    println!(
+    say!("{} ({}, creep law {})", file.display(), vehicle.vehicle.kind(), s.vehicle.nonlinearity().creep_law);
+    say!("  wheel–rail geometry       {}", geometry_words(s.vehicle.geometry()));
+    say!(
         "  linear critical speed     {} {speed} ({} Hz)",
         sig(s.linear_critical_speed, 6),
         sig(s.linear_frequency / (2.0 * std::f64::consts::PI), 4)
     );
     match &s.hopf {
-        Ok(h) => println!(
+        Ok(h) => say!(
             "  Hopf bifurcation          {}, a = {} ({})",
             h.kind.name(),
             sig(h.coefficient, 4),
             h.coefficient_kind()
         ),
-        Err(e) => println!("  Hopf bifurcation          none: {e}"),
+        Err(e) => say!("  Hopf bifurcation          none: {e}"),
     }
     for m in s.linear_hopf.iter().skip(1) {
-        println!("  further Hopf point        {} {speed}: {}", sig(m.speed, 7), m.name());
+        say!("  further Hopf point        {} {speed}: {}", sig(m.speed, 7), m.name());
     }
     for (k, b) in s.branches.iter().enumerate() {
-        println!("  branch {}                  family: {}", k + 1, family_words(b.family.as_ref(), &s.linear_hopf));
+        say!("  branch {}                  family: {}", k + 1, family_words(b.family.as_ref(), &s.linear_hopf));
         for g in &b.grazings {
-            println!("    grazing at {} {speed}: {}", sig(g.point.speed, 7), g.describe());
+            say!("    grazing at {} {speed}: {}", sig(g.point.speed, 7), g.describe());
         }
     }
     match &s.nonlinear_critical {
-        Ok(n) => println!("  nonlinear critical speed  {} {speed} ({})", sig(n.speed, 6), n.how),
-        Err(e) => println!("  nonlinear critical speed  not found: {e}"),
+        Ok(n) => say!("  nonlinear critical speed  {} {speed} ({})", sig(n.speed, 6), n.how),
+        Err(e) => say!("  nonlinear critical speed  not found: {e}"),
     }
     for c in &s.ramps {
-        println!(
+        say!(
             "  ramp-down at {} {speed}/s   decayed at {} (expected {})",
             sig(c.ramp.settings.rate, 3),
             c.ramp.decay_speed.map_or("—".into(), |v| format!("{} {speed}", sig(v, 5))),
@@ -557,7 +557,7 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
     }
     for ((v, c), f) in s.report_cycles.iter().zip(&s.report_families) {
         match c {
-            Ok(p) => println!(
+            Ok(p) => say!(
                 "  cycle at {} {speed}       amplitude {} {}, {} Hz, {}; family: {}",
                 sig(*v, 4),
                 sig(p.amplitude, 4),
@@ -566,13 +566,13 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
                 if p.stable { "stable" } else { "unstable" },
                 report_family_words(f.as_ref(), &s.linear_hopf)
             ),
-            Err(e) => println!("  cycle at {} {speed}       {e}", sig(*v, 4)),
+            Err(e) => say!("  cycle at {} {speed}       {e}", sig(*v, 4)),
         }
     }
     if let Some(path) = &json {
-        println!("  json: {}", path.display());
+        say!("  json: {}", path.display());
     }
-    println!("  report: {}", dir.join("report.md").display());
+    say!("  report: {}", dir.join("report.md").display());
     for w in &s.warnings {
         eprintln!("warning: {w}");
     }

@@ -19,6 +19,8 @@
 //! * `cargo xtask hunting FILE [--out DIR] [--json FILE] [--allow-disagreement]` — nonlinear
 //!   hunting of a vehicle file with a `[nonlinear]` table (see `hunting.rs`).
 
+#[macro_use]
+mod terminal;
 mod analyze;
 mod conicity;
 mod contact;
@@ -135,15 +137,15 @@ fn verify(check: bool, json: Option<PathBuf>) -> Result<bool, String> {
     }
     let v = ledger::run(&inputs)?;
     let counts = v.counts();
-    println!("Wickens (1965): {} claims checked in {:.2} s", v.results.len(), started.elapsed().as_secs_f64());
+    say!("Wickens (1965): {} claims checked in {:.2} s", v.results.len(), started.elapsed().as_secs_f64());
     for (verdict, n) in &counts {
-        println!("  {verdict:<30} {n}");
+        say!("  {verdict:<30} {n}");
     }
     let discrepancies: Vec<_> = v.results.iter().filter(|r| r.verdict == ledger::Verdict::Discrepancy).collect();
     if !discrepancies.is_empty() {
-        println!("\nDiscrepancies with the paper (findings):");
+        say!("\nDiscrepancies with the paper (findings):");
         for r in discrepancies {
-            println!(
+            say!(
                 "  {:<26} printed {:<12} computed {:<12} rel {:<9} {}",
                 r.id,
                 r.printed.chars().take(12).collect::<String>(),
@@ -214,13 +216,13 @@ fn verify(check: bool, json: Option<PathBuf>) -> Result<bool, String> {
     }
     if !check {
         for (path, _) in &changed {
-            println!("wrote {}", path.display());
+            say!("wrote {}", path.display());
         }
         pending.extend(changed);
         output::write_files(&pending)?;
         for path in removals {
             std::fs::remove_file(&path).map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
-            println!("removed stale {}", path.display());
+            say!("removed stale {}", path.display());
         }
     }
     if let Some(path) = json {

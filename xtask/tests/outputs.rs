@@ -283,3 +283,28 @@ fn concurrent_runs_into_one_folder_leave_one_complete_set() {
         .collect();
     assert!(leftovers.is_empty(), "staging folders left behind: {leftovers:?}");
 }
+
+/// `analyze v.toml | head -1`: standard output closed before the summary is printed. The run still
+/// writes its report and exits 0 (before, `println!` panicked: exit 101, folder written or not).
+#[test]
+fn a_closed_standard_output_neither_panics_nor_stops_the_report() {
+    let dir = copied_workspace("closed-stdout");
+    for vehicle in ["vehicles/wickens-wheelset.toml", "vehicles/flexible-bogie.toml"] {
+        let out = dir.join("report");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_xtask"))
+            .args(["analyze", vehicle, "--out"])
+            .arg(&out)
+            .current_dir(&dir)
+            .env_remove("CARGO_MANIFEST_DIR")
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("xtask runs");
+        drop(child.stdout.take());
+        let done = child.wait_with_output().expect("xtask ends");
+        let stderr = String::from_utf8_lossy(&done.stderr);
+        assert_eq!(done.status.code(), Some(0), "{vehicle}: {stderr}");
+        assert!(!stderr.contains("panicked") && !stderr.contains("warning"), "{vehicle}: {stderr}");
+        assert!(out.join("report.md").is_file(), "{vehicle}: no report");
+    }
+}
