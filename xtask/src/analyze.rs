@@ -215,11 +215,12 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     for (name, svg) in analyzer.figures(&spec, &a)? {
         files.push((name.into(), svg));
     }
+    let mut sweep_disagreement = None;
     if let Some(sw) = &sweep {
         let contact = ContactSweep::new(&file, &sw.key)?;
         let base: toml::Table = spec.to_toml_string().parse().map_err(|e| format!("{e}"))?;
         let quick = Options { sensitivities: false, modes: false, ..options };
-        files.extend(run_sweep(sw, speed, |x, label| {
+        let (sweep_files, disagreement) = run_sweep(sw, speed, |x, label| {
             let varied = match &contact {
                 Some(c) => c.vehicle_at(x),
                 None => {
@@ -234,7 +235,9 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
                     Vehicle::Assembly(_) => Err("the varied file is not a wheelset or bogie".to_owned()),
                 })
                 .and_then(|varied| analyzer.analyze(&varied, &quick).map_err(|e| e.to_string()))
-        })?);
+        })?;
+        files.extend(sweep_files);
+        sweep_disagreement = disagreement;
     }
     output::write_folder(&dir, &files, "cargo xtask analyze", named_by)?;
     if let Some(path) = &json {
@@ -245,8 +248,8 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
         say!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), dir.display());
     }
     say!("  report: {}", dir.join("report.md").display());
-    match (&a.disagreement, allow_disagreement) {
-        (Some(d), false) => Ok(Some(d.clone())),
+    match (a.disagreement.clone().or(sweep_disagreement), allow_disagreement) {
+        (Some(d), false) => Ok(Some(d)),
         _ => Ok(None),
     }
 }
@@ -357,15 +360,18 @@ fn analyze_assembly(
     for (name, svg) in analyzer.figures(vehicle, &a)? {
         files.push((name.into(), svg));
     }
+    let mut sweep_disagreement = None;
     if let Some(sw) = run.sweep {
         let quick = Options { sensitivities: false, modes: false, ..options };
-        files.extend(run_sweep(sw, speed, |x, label| {
+        let (sweep_files, disagreement) = run_sweep(sw, speed, |x, label| {
             let varied = match &contact {
                 Some(c) => c.vehicle_at(x),
                 None => varied_assembly(spec, &sw.key, x, label),
             };
             varied.and_then(|varied| analyzer.analyze(&varied, &quick))
-        })?);
+        })?;
+        files.extend(sweep_files);
+        sweep_disagreement = disagreement;
     }
     output::write_folder(run.dir, &files, "cargo xtask analyze", run.named_by)?;
     if let Some(path) = run.json {
@@ -376,7 +382,7 @@ fn analyze_assembly(
         say!("  sweep of {}: {} points, table and plot in {}", sw.key, sw.values.len(), run.dir.display());
     }
     say!("  report: {}", run.dir.join("report.md").display());
-    Ok(a.disagreement.clone())
+    Ok(a.disagreement.clone().or(sweep_disagreement))
 }
 
 fn print_assembly_summary(file: &Path, a: &Analysis, speed: &str) {
@@ -475,11 +481,16 @@ fn print_summary(file: &Path, a: &Analysis, length: &str, speed: &str) {
 /// The sweep's table and plot, every point analysed in parallel (all cores) by `point(value, label)`,
 /// rows in sweep order; a progress bar on a terminal once the sweep has run for a second. The
 /// closed-form column and curve appear where the model has the closed form.
+/// Files of a report folder: each name with its contents.
+type ReportFiles = Vec<(PathBuf, String)>;
+
+/// The sweep's table and plot, and the disagreement of the two methods at any of its points (an
+/// error status, as for a single run, unless the user allows it).
 fn run_sweep(
     sw: &Sweep,
     speed_unit: &str,
     point: impl Fn(f64, &str) -> Result<Analysis, String> + Sync,
-) -> Result<Vec<(PathBuf, String)>, String> {
+) -> Result<(ReportFiles, Option<String>), String> {
     let n = sw.values.len();
     let progress = Progress::on_stderr(n, &format!("sweep {}", sw.key));
     let results: Vec<Result<Analysis, String>> = sw
@@ -531,7 +542,28 @@ fn run_sweep(
         chart = chart.with_series(charts::Series::line("closed form (eq. 14/42)", curve(&|r| r.approx_critical_speed)));
     }
     let svg = charts::render_svg(&chart).map_err(|e| e.to_string())?;
-    Ok(vec![(format!("sweep-{}.md", sw.key).into(), table), (format!("sweep-{}.svg", sw.key).into(), svg)])
+    let disagreeing: Vec<String> = sw
+        .values
+        .iter()
+        .zip(&results)
+        .filter(|(_, r)| !r.methods_agree)
+        .map(|(x, _)| format!("{}={}", sw.key, short(*x)))
+        .collect();
+    let disagreement = (!disagreeing.is_empty()).then(|| {
+        let shown: Vec<&str> = disagreeing.iter().take(5).map(String::as_str).collect();
+        let more = disagreeing.len().saturating_sub(shown.len());
+        format!(
+            "the Hurwitz and eigenvalue critical speeds disagree at {} of the sweep's {} points ({}{}); see \
+             sweep-{}.md",
+            disagreeing.len(),
+            results.len(),
+            shown.join(", "),
+            if more > 0 { format!(" and {more} more") } else { String::new() },
+            sw.key
+        )
+    });
+    let files = vec![(format!("sweep-{}.md", sw.key).into(), table), (format!("sweep-{}.svg", sw.key).into(), svg)];
+    Ok((files, disagreement))
 }
 
 /// A sweep value as the user would write it: `-1`, `0.55`, `1e308` (never 309 digits).

@@ -84,6 +84,23 @@ fn methods_that_disagree_exit_3_unless_allowed_and_say_which_is_trusted() {
     assert_eq!(code, 0, "{stderr}");
 }
 
+/// A sweep point where the methods disagree is an error status too, naming the point (before, the
+/// table said "no" and the run exited 0).
+#[test]
+fn a_sweep_with_a_disagreeing_point_exits_3_unless_allowed() {
+    let dir = scratch("sweep-disagree");
+    let out = dir.join("report").display().to_string();
+    let sweep = "creep_lateral=3e-24:3e6:2";
+    let (code, stdout, stderr) = xtask(&["analyze", "vehicles/wickens-wheelset.toml", "--out", &out, "--sweep", sweep]);
+    assert_eq!(code, 3, "{stdout}{stderr}");
+    assert!(stderr.contains("disagree at 1 of the sweep's 2 points (creep_lateral=3e-24)"), "{stderr}");
+    let table = std::fs::read_to_string(dir.join("report/sweep-creep_lateral.md")).expect("table");
+    assert_eq!(table.matches("| no |").count(), 1, "{table}");
+    let (code, _, stderr) =
+        xtask(&["analyze", "vehicles/wickens-wheelset.toml", "--out", &out, "--sweep", sweep, "--allow-disagreement"]);
+    assert_eq!(code, 0, "{stderr}");
+}
+
 #[test]
 fn sweep_messages_name_the_point_and_never_say_nan() {
     let (code, _, stderr) =
