@@ -253,6 +253,9 @@ fn report(args: &ContactGeometryArgs, placed: &PlacedProfiles, results: &[ModeRe
     r
 }
 
+/// The narrowest half-width of the fit at the centre (mm).
+const MIN_FIT_MM: f64 = 1e-3;
+
 /// Runs the command; `Ok(true)` on success.
 pub fn run(args: ContactGeometryArgs) -> Result<bool, String> {
     let amps = amplitudes(&args.amplitudes)?;
@@ -263,6 +266,15 @@ pub fn run(args: ContactGeometryArgs) -> Result<bool, String> {
     }
     if args.fit > args.range {
         return Err(format!("--fit {} mm must not exceed --range {} mm", args.fit, args.range));
+    }
+    // Profiles are given to about a micrometre: over a narrower fit the slopes are rounding noise
+    // (a fit of 1e-300 mm gave λ = NaN, 1e-15 mm gave λ = 0).
+    if args.fit < MIN_FIT_MM {
+        return Err(format!(
+            "--fit {} mm is below {MIN_FIT_MM} mm: over so narrow a half-width the least-squares slopes of λ and ε are \
+             rounding noise (the default is 1 mm)",
+            sig(args.fit, 3)
+        ));
     }
     let track = Track {
         gauge_mm: args.gauge,

@@ -121,3 +121,34 @@ fn bad_track_values_are_refused() {
     assert!(String::from_utf8_lossy(&run.stderr).contains("1:N"));
     assert!(!dir.join("r").exists(), "nothing written");
 }
+
+/// A fit narrower than a micrometre is refused (a fit of 1e-300 mm printed λ = NaN; 1e-15 mm gave
+/// λ = 0), naming the flag and the value.
+#[test]
+fn a_fit_too_narrow_to_resolve_is_refused() {
+    let dir = scratch("narrow-fit");
+    let (wheel, rail) = write_arcs(&dir);
+    for fit in ["1e-300", "1e-15", "0.0009"] {
+        let run = xtask(&[
+            "contact-geometry",
+            wheel.to_str().unwrap(),
+            rail.to_str().unwrap(),
+            "--gauge",
+            "1435",
+            "--inclination",
+            "0",
+            "--back-to-back",
+            "1360",
+            "--rolling-radius",
+            "460",
+            "--fit",
+            fit,
+            "--out",
+            dir.join("r").to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(1), "--fit {fit}: {err}");
+        assert!(err.contains("--fit") && err.contains("below 0.001 mm") && !err.contains("NaN"), "--fit {fit}: {err}");
+        assert!(!dir.join("r").exists(), "--fit {fit}: something was written");
+    }
+}
