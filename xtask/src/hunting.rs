@@ -140,7 +140,7 @@ fn family_json(f: Option<&Family>, modes: &[LinearHopf]) -> serde_json::Value {
         "hopf_speed": mode.map_or(serde_json::Value::Null, |m| number(m.speed)),
         "frequency_hz": mode.map_or(serde_json::Value::Null, |m| number(m.frequency_hz())),
         "dominant_body": mode.map(|m| m.dominant_body.clone()),
-        "modal_assurance": number(f.assurance),
+        "modal_assurance": f.assurance.map_or(serde_json::Value::Null, number),
         "from": f.from,
     })
 }
@@ -150,13 +150,22 @@ fn family_words(f: Option<&Family>, modes: &[LinearHopf]) -> String {
     match f {
         None => "unknown (its shape could not be integrated)".to_owned(),
         Some(f) => match f.mode.and_then(|k| modes.get(k)) {
-            Some(m) => format!("the {} (MAC {}, from {})", m.name(), sig(f.assurance, 4), f.from),
-            None => format!(
-                "unknown (the largest MAC with a Hopf point's mode is {}, below {}; from {})",
-                sig(f.assurance, 3),
-                hunting::families::FAMILY_ASSURANCE,
-                f.from
-            ),
+            Some(m) => {
+                let mac = f.assurance.map_or("unknown".to_owned(), |mac| sig(mac, 4));
+                format!("the {} (MAC {mac}, from {})", m.name(), f.from)
+            }
+            None => match f.assurance {
+                Some(mac) => format!(
+                    "unknown (the largest MAC with a Hopf point's mode is {}, below {}; from {})",
+                    sig(mac, 3),
+                    hunting::families::FAMILY_ASSURANCE,
+                    f.from
+                ),
+                None => format!(
+                    "unknown (no Hopf point of the equilibrium in the speed range to compare with; from {})",
+                    f.from
+                ),
+            },
         },
     }
 }
@@ -173,7 +182,7 @@ fn report_family_words(f: Option<&ReportFamily>, modes: &[LinearHopf]) -> String
         (Some(m), Some(shape)) if shape.mode != Some(m) => format!(
             "{by_branch}; its own shape matches {} best (MAC {}), not telling at this amplitude",
             shape.mode.map_or("no mode".to_owned(), |k| format!("mode {}", k + 1)),
-            sig(shape.assurance, 3)
+            shape.assurance.map_or("unknown".to_owned(), |mac| sig(mac, 3))
         ),
         _ => by_branch,
     }

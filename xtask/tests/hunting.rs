@@ -115,6 +115,36 @@ fn example_wheelset_gives_json_report_and_figures() {
     }
 }
 
+/// A speed range wholly above the linear critical speed has no Hopf point to label a branch by:
+/// the family is unknown for that reason, never "MAC NaN" (found by a bad-input hunt: the
+/// terminal and report.md said "the largest MAC with a Hopf point's mode is NaN").
+#[test]
+fn a_speed_range_without_a_hopf_point_labels_no_family_and_prints_no_nan() {
+    let dir = scratch("above-vc");
+    let text = std::fs::read_to_string(root().join("vehicles/hunting-wheelset.toml")).unwrap();
+    let file = dir.join("above.toml");
+    std::fs::write(&file, format!("{text}\nspeed_range = [70.0, 100.0]\n")).unwrap();
+    let json = dir.join("above.json");
+    let out = dir.join("report");
+    let (code, stdout, stderr) = xtask(&[
+        "hunting",
+        &file.display().to_string(),
+        "--json",
+        &json.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
+    let report = std::fs::read_to_string(out.join("report.md")).expect("report");
+    for (what, text) in [("terminal", &stdout), ("report", &report)] {
+        let infinite = text.split(|c: char| !c.is_alphanumeric()).any(|w| w == "inf");
+        assert!(!text.contains("NaN") && !infinite, "{what}: {text}");
+        assert!(text.contains("no Hopf point of the equilibrium in the speed range"), "{what}: {text}");
+    }
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("json");
+    assert_eq!(j["linear_hopf_points"].as_array().map(Vec::len), Some(0), "{j}");
+}
+
 #[test]
 fn bad_input_is_refused_with_the_problem_named() {
     let dir = scratch("bad");

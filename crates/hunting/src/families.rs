@@ -75,8 +75,9 @@ impl LinearHopf {
 pub struct Family {
     /// The index into the study's Hopf points, or `None`: unknown.
     pub mode: Option<usize>,
-    /// The largest MAC found (against `mode`'s shape when it is known).
-    pub assurance: f64,
+    /// The largest MAC found (against `mode`'s shape when it is known); `None` when there is no
+    /// Hopf point in the speed range to compare with.
+    pub assurance: Option<f64>,
     /// Which cycle the label was read from, in words.
     pub from: String,
 }
@@ -190,8 +191,8 @@ pub fn family_of(modes: &[LinearHopf], harmonic: &[Complex64], from: String) -> 
         .map(|(k, m)| (k, modal_assurance(harmonic, &m.shape)))
         .max_by(|x, y| x.1.total_cmp(&y.1));
     match best {
-        Some((k, mac)) if mac >= FAMILY_ASSURANCE => Family { mode: Some(k), assurance: mac, from },
-        Some((_, mac)) => Family { mode: None, assurance: mac, from },
-        None => Family { mode: None, assurance: f64::NAN, from },
+        Some((k, mac)) if mac >= FAMILY_ASSURANCE => Family { mode: Some(k), assurance: Some(mac), from },
+        Some((_, mac)) => Family { mode: None, assurance: Some(mac), from },
+        None => Family { mode: None, assurance: None, from },
     }
 }

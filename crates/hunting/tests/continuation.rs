@@ -217,7 +217,7 @@ fn study_finds_the_grazing_from_both_ends_and_labels_the_branches_by_their_mode(
     for b in &s.branches {
         let family = b.family.as_ref().expect("labelled");
         assert_eq!(family.mode, Some(0), "{family:?}");
-        assert!(family.assurance > 0.99, "{family:?}");
+        assert!(family.assurance.is_some_and(|mac| mac > 0.99), "{family:?}");
     }
     // The reported cycle, on a branch, of that branch's family, and its own shape agrees.
     let f = s.report_families[0].as_ref().expect("a cycle at 70 m/s");
