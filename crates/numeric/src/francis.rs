@@ -171,13 +171,14 @@ impl<const N: usize> SmallMatrix<N> {
                     if y != 0.0 {
                         y *= inverse_pivot;
                         *self.at_mut(i, m - 1) = 0.0;
-                        for j in m..n {
-                            let amj = self.at(m, j);
-                            *self.at_mut(i, j) -= y * amj;
+                        // Row i −= y · row m (over columns m..n), then column m += y · column i
+                        // (over rows 0..n), entry by entry in EISPACK's order, on slices.
+                        let (upper, lower) = self.a.split_at_mut(i);
+                        for (x, &amj) in lower[0][m..n].iter_mut().zip(&upper[m][m..n]) {
+                            *x -= y * amj;
                         }
-                        for j in 0..n {
-                            let aji = self.at(j, i);
-                            *self.at_mut(j, m) += y * aji;
+                        for row in &mut self.a[..n] {
+                            row[m] += y * row[i];
                         }
                     }
                 }
@@ -381,24 +382,41 @@ impl<const N: usize> SmallMatrix<N> {
             let inverse_p = 1.0 / p;
             q *= inverse_p;
             r *= inverse_p;
-            for j in k..nn + 1 {
-                let mut t = self.at(k, j) + q * self.at(k + 1, j);
-                if k + 1 != nn {
-                    t += r * self.at(k + 2, j);
-                    *self.at_mut(k + 2, j) -= t * hz;
-                }
-                *self.at_mut(k + 1, j) -= t * hy;
-                *self.at_mut(k, j) -= t * hx;
-            }
+            // The reflector from the left on rows k..k+2 and from the right on columns k..k+2, as
+            // EISPACK's loops (the same operations in the same order), written over row slices so
+            // that the loops carry no bounds checks and no test of `k + 1 != nn` per entry.
             let i_max = nn.min(k + 3);
-            for i in l..i_max + 1 {
-                let mut t = hx * self.at(i, k) + hy * self.at(i, k + 1);
-                if k + 1 != nn {
-                    t += hz * self.at(i, k + 2);
-                    *self.at_mut(i, k + 2) -= t * r;
+            let (upper, lower) = self.a.split_at_mut(k + 1);
+            let row_k = &mut upper[k][k..=nn];
+            if k + 1 != nn {
+                let (row_k1, row_k2) = lower.split_at_mut(1);
+                let (row_k1, row_k2) = (&mut row_k1[0][k..=nn], &mut row_k2[0][k..=nn]);
+                for ((x, y), z) in row_k.iter_mut().zip(row_k1.iter_mut()).zip(row_k2.iter_mut()) {
+                    let t = *x + q * *y + r * *z;
+                    *z -= t * hz;
+                    *y -= t * hy;
+                    *x -= t * hx;
                 }
-                *self.at_mut(i, k + 1) -= t * q;
-                *self.at_mut(i, k) -= t;
+                for row in &mut self.a[l..=i_max] {
+                    let [x, y, z] = &mut row[k..k + 3] else { unreachable!("a slice of three") };
+                    let t = hx * *x + hy * *y + hz * *z;
+                    *z -= t * r;
+                    *y -= t * q;
+                    *x -= t;
+                }
+            } else {
+                let row_k1 = &mut lower[0][k..=nn];
+                for (x, y) in row_k.iter_mut().zip(row_k1.iter_mut()) {
+                    let t = *x + q * *y;
+                    *y -= t * hy;
+                    *x -= t * hx;
+                }
+                for row in &mut self.a[l..=i_max] {
+                    let [x, y] = &mut row[k..k + 2] else { unreachable!("a slice of two") };
+                    let t = hx * *x + hy * *y;
+                    *y -= t * q;
+                    *x -= t;
+                }
             }
         }
     }
