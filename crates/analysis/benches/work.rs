@@ -9,6 +9,10 @@
 //! RAYON_NUM_THREADS=1 RUNS=0 valgrind --tool=callgrind target/release/deps/work-<hash>
 //! RAYON_NUM_THREADS=1 RUNS=10 valgrind --tool=callgrind target/release/deps/work-<hash>
 //! ```
+//!
+//! `VEHICLE=vehicles/freight-wagon.toml` analyses another vehicle file (relative to the workspace);
+//! `ANALYSIS_DEBUG=out.txt` writes the first analysis there as `{:?}` (every float's shortest
+//! round-trip digits), to compare two builds bit for bit.
 
 use analysis::{AssemblyAnalyzer, Options};
 use raildyn::Vehicle;
@@ -17,11 +21,15 @@ use std::path::Path;
 
 fn main() {
     let runs: usize = std::env::var("RUNS").ok().and_then(|r| r.parse().ok()).unwrap_or(10);
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/passenger-coach.toml");
+    let vehicle = std::env::var("VEHICLE").unwrap_or_else(|_| "vehicles/passenger-coach.toml".to_owned());
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(vehicle);
     let coach = Vehicle::from_file(&file).expect("example coach");
     let analyzer = AssemblyAnalyzer::new(coach.kind()).expect("derives");
     let options = Options { sensitivities: false, ..Options::default() };
     let first = analyzer.analyze_eigenvalues(&coach, &options).expect("analysis");
+    if let Ok(out) = std::env::var("ANALYSIS_DEBUG") {
+        std::fs::write(&out, format!("{first:#?}\n")).expect("writes the analysis");
+    }
     let before = numeric::eigenvalue_solves();
     for _ in 0..runs {
         black_box(analyzer.analyze_eigenvalues(black_box(&coach), &options).expect("analysis"));

@@ -50,11 +50,27 @@ pub(crate) struct Hungarian {
     previous_column: Vec<usize>,
     slack: Vec<f64>,
     visited: Vec<bool>,
+    /// Rows the warm start left unassigned (1-based).
+    unassigned: Vec<usize>,
 }
 
 impl Hungarian {
     /// `cost` is row-major `n × n` and must be finite.
+    ///
+    /// Warm start: every row's potential is its least cost and every column's 0, so that no reduced
+    /// cost is negative, and a row whose cheapest column (the first, on a tie) is not taken by an
+    /// earlier row takes it, on an edge of reduced cost 0. That is a feasible dual with a matching on
+    /// tight edges, from which the shortest augmenting paths for the remaining rows end, as from the
+    /// cold start (all potentials 0, nothing matched), at a minimum-cost assignment: the same one
+    /// wherever the minimum is attained by one assignment only (`tests::warm_and_cold_starts_agree`).
+    /// It saves most of the work when few rows compete for a column, as in branch matching, where
+    /// the unique cheapest columns are most of the answer.
     pub(crate) fn solve(&mut self, n: usize, cost: &[f64], assignment: &mut [usize]) {
+        self.solve_from(n, cost, assignment, true);
+    }
+
+    /// [`Self::solve`], with the warm start or from the cold start.
+    fn solve_from(&mut self, n: usize, cost: &[f64], assignment: &mut [usize], warm: bool) {
         let reset = |v: &mut Vec<f64>| {
             v.clear();
             v.resize(n + 1, 0.0);
@@ -66,7 +82,28 @@ impl Hungarian {
         self.previous_column.clear();
         self.previous_column.resize(n + 1, 0);
 
-        for row in 1..=n {
+        let mut unassigned = std::mem::take(&mut self.unassigned);
+        unassigned.clear();
+        if warm {
+            for (row, costs) in (1..=n).zip(cost.chunks_exact(n)) {
+                let mut best = 0;
+                for (j, &c) in costs.iter().enumerate() {
+                    if c < costs[best] {
+                        best = j;
+                    }
+                }
+                self.row_potential[row] = costs[best];
+                if self.row_of_column[best + 1] == 0 {
+                    self.row_of_column[best + 1] = row;
+                } else {
+                    unassigned.push(row);
+                }
+            }
+        } else {
+            unassigned.extend(1..=n);
+        }
+
+        for &row in &unassigned {
             self.row_of_column[0] = row;
             let mut column = 0;
             self.slack.clear();
@@ -99,6 +136,7 @@ impl Hungarian {
                     for (r, a) in assignment.iter_mut().enumerate() {
                         *a = r;
                     }
+                    self.unassigned = unassigned;
                     return;
                 }
                 for j in 0..=n {
@@ -124,6 +162,7 @@ impl Hungarian {
                 }
             }
         }
+        self.unassigned = unassigned;
         for j in 1..=n {
             assignment[self.row_of_column[j] - 1] = j - 1;
         }
@@ -262,6 +301,50 @@ mod tests {
                 assert!(seen.iter().all(|&s| s), "not a permutation: {assignment:?}");
                 let total: f64 = assignment.iter().enumerate().map(|(r, &c)| cost[r * n + c]).sum();
                 assert_eq!(total, brute_force(n, &cost), "n = {n}, cost = {cost:?}");
+            }
+        }
+    }
+
+    /// The warm start ends at the cold start's assignment where the minimum is unique (random real
+    /// costs, orders 1 to 40, and costs shaped like branch matching: rows that mostly want the same
+    /// few columns), and at the same minimum where it is not (small integer costs, many ties); every
+    /// result is a permutation.
+    #[test]
+    fn warm_and_cold_starts_agree() {
+        let mut state: u64 = 0x2545_F491_4F6C_DD1D;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut hungarian = Hungarian::default();
+        let total = |cost: &[f64], assignment: &[usize], n: usize| -> f64 {
+            assignment.iter().enumerate().map(|(r, &c)| cost[r * n + c]).sum()
+        };
+        for n in 1..=40 {
+            for shape in 0..4 {
+                let centres: Vec<f64> = (0..n).map(|_| next() * 10.0).collect();
+                let cost: Vec<f64> = (0..n * n)
+                    .map(|k| match shape {
+                        0 => next(),
+                        // Clustered: every row near one of three columns' values.
+                        1 => (centres[k % n] - centres[(k / n) % 3.min(n)]).powi(2) + 1e-3 * next(),
+                        2 => (centres[k % n] - centres[k / n] * (1.0 + 0.05 * next())).powi(2),
+                        _ => (next() * 4.0).floor(),
+                    })
+                    .collect();
+                let (mut warm, mut cold) = (vec![0; n], vec![0; n]);
+                hungarian.solve_from(n, &cost, &mut warm, true);
+                hungarian.solve_from(n, &cost, &mut cold, false);
+                let mut seen = vec![false; n];
+                warm.iter().for_each(|&c| seen[c] = true);
+                assert!(seen.iter().all(|&s| s), "not a permutation: {warm:?}");
+                if shape == 3 {
+                    assert_eq!(total(&cost, &warm, n), total(&cost, &cold, n), "n = {n}, integer costs");
+                } else {
+                    assert_eq!(warm, cold, "n = {n}, shape {shape}");
+                }
             }
         }
     }
