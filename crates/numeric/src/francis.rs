@@ -390,12 +390,13 @@ impl<const N: usize> SmallMatrix<N> {
             let row_k = &mut upper[k][k..=nn];
             if k + 1 != nn {
                 let (row_k1, row_k2) = lower.split_at_mut(1);
-                let (row_k1, row_k2) = (&mut row_k1[0][k..=nn], &mut row_k2[0][k..=nn]);
-                for ((x, y), z) in row_k.iter_mut().zip(row_k1.iter_mut()).zip(row_k2.iter_mut()) {
-                    let t = *x + q * *y + r * *z;
-                    *z -= t * hz;
-                    *y -= t * hy;
-                    *x -= t * hx;
+                let width = row_k.len();
+                let (x, y, z) = (&mut row_k[..width], &mut row_k1[0][k..k + width], &mut row_k2[0][k..k + width]);
+                for j in 0..width {
+                    let t = x[j] + q * y[j] + r * z[j];
+                    z[j] -= t * hz;
+                    y[j] -= t * hy;
+                    x[j] -= t * hx;
                 }
                 for row in &mut self.a[l..=i_max] {
                     let [x, y, z] = &mut row[k..k + 3] else { unreachable!("a slice of three") };
@@ -405,11 +406,12 @@ impl<const N: usize> SmallMatrix<N> {
                     *x -= t;
                 }
             } else {
-                let row_k1 = &mut lower[0][k..=nn];
-                for (x, y) in row_k.iter_mut().zip(row_k1.iter_mut()) {
-                    let t = *x + q * *y;
-                    *y -= t * hy;
-                    *x -= t * hx;
+                let width = row_k.len();
+                let (x, y) = (&mut row_k[..width], &mut lower[0][k..k + width]);
+                for j in 0..width {
+                    let t = x[j] + q * y[j];
+                    y[j] -= t * hy;
+                    x[j] -= t * hx;
                 }
                 for row in &mut self.a[l..=i_max] {
                     let [x, y] = &mut row[k..k + 2] else { unreachable!("a slice of two") };
@@ -436,4 +438,119 @@ fn safe_to_square(p: f64, q: f64, r: f64) -> bool {
 #[inline(always)]
 fn sign(a: f64, b: f64) -> f64 {
     if b >= 0.0 { a.abs() } else { -a.abs() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, Schur};
+
+    /// xorshift64, uniform in `[lo, hi)`.
+    struct Rng(u64);
+    impl Rng {
+        fn range(&mut self, lo: f64, hi: f64) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+        }
+        fn matrix(&mut self, n: usize) -> DMatrix<f64> {
+            DMatrix::from_fn(n, n, |_, _| self.range(-1.0, 1.0))
+        }
+    }
+
+    /// Largest distance from an eigenvalue of `x` to the nearest unused one of `y` (greedy by
+    /// nearest; enough for sets whose errors are far smaller than their separations, or equal).
+    fn set_distance(x: &[Complex64], y: &[Complex64]) -> f64 {
+        let mut used = vec![false; y.len()];
+        let mut worst: f64 = 0.0;
+        for a in x {
+            let (j, d) = (0..y.len())
+                .filter(|&j| !used[j])
+                .map(|j| (j, (a - y[j]).norm()))
+                .min_by(|p, q| p.1.total_cmp(&q.1))
+                .expect("as many values");
+            used[j] = true;
+            worst = worst.max(d);
+        }
+        worst
+    }
+
+    /// The stack solver against nalgebra's Schur form on seeded matrices of every order from 2 to
+    /// the largest it takes (each unrolled order, the shared 32 × 32 array below and at its end):
+    /// dense; similar to a diagonal with clustered eigenvalues (pairs 1e-9 apart); similar to a
+    /// defective matrix (2 × 2 and 3 × 3 Jordan blocks, whose eigenvalues rounding moves by about
+    /// `ε^{1/2}` and `ε^{1/3}`, so the tolerance is wider there); and with zero patterns that the
+    /// reduction and the deflation meet: an assembled vehicle's state-matrix shape `[0 I; X Y]`,
+    /// block upper triangular, and half of the entries zero. Tolerances are scaled by `‖A‖₁`.
+    #[test]
+    fn agrees_with_nalgebra_on_dense_clustered_defective_and_sparse_matrices() {
+        let mut rng = Rng(0x5eed_f2a1);
+        for n in 2..=MAX_ORDER {
+            for case in 0..6 {
+                let (a, relative_tolerance) = match case {
+                    0 => (rng.matrix(n), 1e-10),
+                    1 | 2 => {
+                        // S D S⁻¹ with a well-conditioned S = I + small random part.
+                        let s = DMatrix::identity(n, n) + rng.matrix(n) * (0.3 / n as f64);
+                        let inverse = s.clone().try_inverse().expect("near the identity");
+                        let mut d = DMatrix::zeros(n, n);
+                        let mut i = 0;
+                        while i < n {
+                            let value = rng.range(-5.0, 5.0);
+                            d[(i, i)] = value;
+                            if case == 1 && i + 1 < n {
+                                d[(i + 1, i + 1)] = value + 1e-9;
+                                i += 1;
+                            } else if case == 2 && i + 2 < n {
+                                // A Jordan block of order 2 or 3.
+                                let order = if i % 2 == 0 { 2 } else { 3 }.min(n - i);
+                                for k in 1..order {
+                                    d[(i + k, i + k)] = value;
+                                    d[(i + k - 1, i + k)] = 1.0;
+                                }
+                                i += order - 1;
+                            }
+                            i += 1;
+                        }
+                        (&s * d * inverse, if case == 1 { 1e-8 } else { 1e-4 })
+                    }
+                    3 => {
+                        let half = n / 2;
+                        let mut a = DMatrix::zeros(n, n);
+                        for i in 0..half {
+                            a[(i, i + half)] = 1.0;
+                        }
+                        for i in half..n {
+                            for j in 0..n {
+                                a[(i, j)] = rng.range(-1e3, 1e3) * if j < half { 1.0 } else { 1e-2 };
+                            }
+                        }
+                        (a, 1e-10)
+                    }
+                    4 => {
+                        let mut a = rng.matrix(n);
+                        let split = n / 3;
+                        for i in split.max(1)..n {
+                            for j in 0..split.max(1) {
+                                a[(i, j)] = 0.0;
+                            }
+                        }
+                        (a, 1e-10)
+                    }
+                    _ => (rng.matrix(n).map(|x| if x.abs() < 0.5 { 0.0 } else { x }), 1e-10),
+                };
+                let mut ours = vec![Complex64::new(0.0, 0.0); n];
+                assert!(small_eigenvalues(n, |i, j| a[(i, j)], &mut ours), "n = {n}, case {case}: no convergence");
+                let reference: Vec<Complex64> = Schur::new(a.clone()).complex_eigenvalues().iter().copied().collect();
+                let norm = a.column_iter().map(|c| c.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+                let distance = set_distance(&ours, &reference);
+                assert!(distance <= relative_tolerance * norm, "n = {n}, case {case}: distance {distance:e}\n{a}");
+                // Complex eigenvalues come in exact conjugate pairs.
+                for z in ours.iter().filter(|z| z.im != 0.0) {
+                    assert!(ours.contains(&z.conj()), "n = {n}, case {case}: {z} without its conjugate");
+                }
+            }
+        }
+    }
 }
