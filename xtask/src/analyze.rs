@@ -133,6 +133,32 @@ pub(crate) fn vehicle_inputs(file: &Path, vehicle: &Vehicle) -> Vec<PathBuf> {
     inputs
 }
 
+/// Refuses a sweep of a key the file computes from its contact (`creep = "kalker"`, a Δr table, a
+/// profile pair): the file itself may not give it, and setting it would silently replace the
+/// computed value.
+fn refuse_sweeping_a_computed_key(vehicle: &Vehicle, key: &str) -> Result<(), String> {
+    use raildyn::wheel_rail::{ConicitySource, CreepSource};
+    let bare = key.strip_prefix("wheel_rail.").unwrap_or(key);
+    let sources = vehicle.wheel_rail_sources();
+    if !sources.computed_keys().contains(&bare) {
+        return Ok(());
+    }
+    let creep = matches!(sources.creep, CreepSource::Kalker(_)) && bare.starts_with("creep_");
+    let (from, inputs) = match (&sources.conicity, creep) {
+        (_, true) => ("creep = \"kalker\" (Hertz and Kalker)", "youngs_modulus, poisson_ratio or axle_load"),
+        (ConicitySource::DeltaR(_), false) => ("its delta_r_file (the equivalent conicity)", "conicity_amplitude_mm"),
+        (ConicitySource::Profiles(_), false) => (
+            "its profile pair (wheel_profile_file, rail_profile_file)",
+            "track_gauge_mm, back_to_back_mm or rolling_radius",
+        ),
+        (ConicitySource::Given, false) => return Ok(()),
+    };
+    Err(format!(
+        "--sweep {key}: this file computes {bare} from {from}, so a sweep of it would replace the computed value; \
+         sweep an input it is computed from ({inputs}), or give {bare} in the file in place of its source"
+    ))
+}
+
 /// Refuses `--out` (`dir`) or `--json` naming any file of [`vehicle_inputs`].
 pub(crate) fn refuse_overwriting_vehicle_inputs(
     file: &Path,
@@ -186,6 +212,9 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     let vehicle = Vehicle::from_file(&file).map_err(|e| e.to_string())?;
     // The tables and profiles the vehicle file names are inputs too.
     refuse_overwriting_vehicle_inputs(&file, &vehicle, &dir, json.as_deref())?;
+    if let Some(sw) = &sweep {
+        refuse_sweeping_a_computed_key(&vehicle, &sw.key)?;
+    }
     let spec = match vehicle {
         Vehicle::Paper(spec) => spec,
         assembly @ Vehicle::Assembly(_) => {

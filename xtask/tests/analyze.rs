@@ -101,6 +101,27 @@ fn a_sweep_with_a_disagreeing_point_exits_3_unless_allowed() {
     assert_eq!(code, 0, "{stderr}");
 }
 
+/// A key the file computes from its contact (Kalker's f′, a Δr table's or a profile pair's δ₀)
+/// cannot be swept: the file itself may not give it, and the sweep would silently replace the
+/// computed value (before, the Δr and Kalker cases ran and exited 0; found by a bad-input hunt).
+#[test]
+fn a_sweep_of_a_key_the_file_computes_is_refused() {
+    let dir = scratch("sweep-computed");
+    let out = dir.join("report");
+    for (vehicle, sweep, source) in [
+        ("vehicles/worn-wheelset-dr.toml", "contact_angle=0.01:0.05:3", "delta_r_file"),
+        ("vehicles/wickens-wheelset-kalker.toml", "creep_lateral=1e6:3e6:3", "creep = \"kalker\""),
+        ("vehicles/s1002-60e1-wheelset.toml", "wheel_rail.contact_angle=0.01:0.05:3", "profile pair"),
+        ("vehicles/s1002-60e1-wheelset.toml", "tread_radius=0.4:0.6:3", "profile pair"),
+    ] {
+        let (code, stdout, stderr) =
+            xtask(&["analyze", vehicle, "--out", &out.display().to_string(), "--sweep", sweep]);
+        assert_eq!(code, 1, "{vehicle} {sweep}: {stdout}{stderr}");
+        assert!(stderr.contains("this file computes") && stderr.contains(source), "{vehicle} {sweep}: {stderr}");
+        assert!(!out.exists(), "{vehicle} {sweep}: a report was written");
+    }
+}
+
 #[test]
 fn sweep_messages_name_the_point_and_never_say_nan() {
     let (code, _, stderr) =
