@@ -208,6 +208,7 @@ fn analyze(args: AnalyzeArgs) -> Result<Option<String>, String> {
     output::refuse_overwriting_inputs(&dir, "--out", &[&file])?;
     if let Some(path) = &json {
         output::refuse_overwriting_inputs(path, "--json", &[&file])?;
+        output::refuse_json_in_report_folder(path, &dir)?;
     }
     let vehicle = Vehicle::from_file(&file).map_err(|e| e.to_string())?;
     // The tables and profiles the vehicle file names are inputs too.

@@ -154,6 +154,7 @@ pub fn run(file: &Path, json: Option<PathBuf>, out: Option<PathBuf>) -> Result<b
     output::refuse_overwriting_inputs(&dir, "--out", &[file])?;
     if let Some(path) = &json {
         output::refuse_overwriting_inputs(path, "--json", &[file])?;
+        output::refuse_json_in_report_folder(path, &dir)?;
     }
     let (svg_conicity, svg_delta_r) = charts(&dr, &curve)?;
     let files = vec![

@@ -299,6 +299,7 @@ pub fn run(args: ContactGeometryArgs) -> Result<bool, String> {
     output::refuse_overwriting_inputs(&dir, "--out", &inputs)?;
     if let Some(path) = &args.json {
         output::refuse_overwriting_inputs(path, "--json", &inputs)?;
+        output::refuse_json_in_report_folder(path, &dir)?;
     }
     let placed = geometry::place(&wheel, &rail, track).map_err(|e| e.to_string())?;
     let results = [run_mode(&placed, &args, Mode::NoRoll, &amps)?, run_mode(&placed, &args, Mode::Roll, &amps)?];

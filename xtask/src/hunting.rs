@@ -507,6 +507,7 @@ fn hunt(args: HuntingArgs) -> Result<Option<String>, String> {
     output::refuse_overwriting_inputs(&dir, "--out", &[&file])?;
     if let Some(path) = &json {
         output::refuse_overwriting_inputs(path, "--json", &[&file])?;
+        output::refuse_json_in_report_folder(path, &dir)?;
     }
     // The tables and profiles the vehicle file names are inputs too.
     crate::analyze::refuse_overwriting_vehicle_inputs(&file, &vehicle.vehicle, &dir, json.as_deref())?;

@@ -186,15 +186,31 @@ pub fn write_folder(dir: &Path, files: &[(PathBuf, String)], tool: &str, named_b
     Err(format!("cannot replace {}: other runs keep writing it", dir.display()))
 }
 
+/// The canonical form of a path that may not exist yet: its canonical folder and its name.
+fn canonical(p: &Path) -> Option<PathBuf> {
+    fs::canonicalize(p).ok().or_else(|| {
+        let parent = p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        Some(fs::canonicalize(parent).ok()?.join(p.file_name()?))
+    })
+}
+
+/// Refuses a `--json` file inside the run's report folder `dir`, which is replaced whole (the JSON
+/// would replace a report file, or vanish with the next run).
+pub fn refuse_json_in_report_folder(json: &Path, dir: &Path) -> Result<(), String> {
+    // Neither may exist yet (`--out new/ --json new/x.json`): then their absolute forms are compared.
+    let resolved = |p: &Path| canonical(p).or_else(|| std::path::absolute(p).ok());
+    match (resolved(json), resolved(dir)) {
+        (Some(j), Some(d)) if j.starts_with(&d) => Err(format!(
+            "--json {}: that is inside the report folder {}, which each run replaces whole; write the JSON elsewhere",
+            json.display(),
+            dir.display()
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// Refuses an output path that is one of the inputs (e.g. `--json vehicle.toml`).
 pub fn refuse_overwriting_inputs(output: &Path, option: &str, inputs: &[&Path]) -> Result<(), String> {
-    let canonical = |p: &Path| -> Option<PathBuf> {
-        // The output may not exist yet: compare its canonical folder and name.
-        fs::canonicalize(p).ok().or_else(|| {
-            let parent = p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-            Some(fs::canonicalize(parent).ok()?.join(p.file_name()?))
-        })
-    };
     let Some(out) = canonical(output) else { return Ok(()) };
     for input in inputs {
         let Some(input_path) = canonical(input) else { continue };

@@ -308,3 +308,26 @@ fn a_closed_standard_output_neither_panics_nor_stops_the_report() {
         assert!(out.join("report.md").is_file(), "{vehicle}: no report");
     }
 }
+
+/// `--json` inside the report folder, which each run replaces whole, is refused (before, `--json
+/// OUT/report.md` silently replaced the report; found by a bad-input hunt).
+#[test]
+fn the_json_may_not_be_inside_the_report_folder() {
+    let dir = copied_workspace("json-in-folder");
+    for (tool, vehicle) in
+        [("analyze", "vehicles/wickens-wheelset.toml"), ("hunting", "vehicles/hunting-wheelset.toml")]
+    {
+        for json in ["report/report.md", "report/railstab-run.json", "report/sub/x.json"] {
+            let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+                .args([tool, vehicle, "--out", "report", "--json", json])
+                .current_dir(&dir)
+                .env_remove("CARGO_MANIFEST_DIR")
+                .output()
+                .expect("xtask runs");
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(1), "{tool} --json {json}: {err}");
+            assert!(err.contains("inside the report folder"), "{tool} --json {json}: {err}");
+        }
+    }
+    assert!(!dir.join("report").exists(), "a report folder was written");
+}
