@@ -587,3 +587,474 @@ fn the_bogie_vehicle_is_its_body_frames_at_plus_and_minus_a_and_wheelsets_at_plu
     let ids: Vec<&str> = model.derivation.steps.iter().map(|s| s.id).collect();
     assert_eq!(&ids[4..], ["BV-CREEPAGES", "BV-RAIL-FORCES", "BV-LAGRANGE", "BV-PHYSICAL-MATRIX"]);
 }
+
+/// Kills for the survivors of `raildyn/src/wheel_rail.rs` (seventh run): the wheel–rail inputs
+/// resolved from contact mechanics and profile geometry. Each test compares with something
+/// `wheel_rail.rs` is not built from: the contact crate called directly on the file's inputs, the
+/// definition of the international foot, the hand relations δ₀ = λ(1 − R′/R), λ = Rδ₀/(R − R′),
+/// ε = l/(R − R′), the closed-form contact motion on two circular arcs, finite differences of a
+/// critical-speed law with known elasticities, and IEEE 754 arithmetic.
+mod wheel_rail {
+    use profile::standard::{circular_arcs, to_csv};
+    use raildyn::vehicle::{ProblemKind, VehicleSpec};
+    use raildyn::{ConicitySource, CreepSource, Vehicle, WheelRailSources};
+    use std::collections::BTreeMap;
+    use std::path::{Path, PathBuf};
+
+    fn root() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    }
+
+    fn scratch(test: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("railstab-raildyn-mk-{}-{test}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("scratch dir");
+        dir
+    }
+
+    fn example(name: &str) -> String {
+        std::fs::read_to_string(root().join("vehicles").join(name)).expect("example vehicle")
+    }
+
+    /// `text` with the line starting `key` replaced by `line` (removed if `line` is empty).
+    fn replace_line(text: &str, key: &str, line: &str) -> String {
+        text.lines()
+            .map(|l| if l.starts_with(key) { line.to_owned() } else { l.to_owned() })
+            .collect::<Vec<_>>()
+            .join("\n")
+            + "\n"
+    }
+
+    type Found = Vec<(String, ProblemKind, String)>;
+
+    fn flat_problems(text: &str, file: &str) -> Found {
+        let e = VehicleSpec::from_toml_str(text, file).expect_err("refused");
+        e.problems.iter().map(|p| (p.key.clone(), p.kind.clone(), p.to_string())).collect()
+    }
+
+    fn nested_problems(text: &str, file: &str) -> Found {
+        let e = Vehicle::from_toml_str(text, file).expect_err("refused");
+        e.problems.iter().map(|p| (p.key.clone(), p.kind.clone(), p.to_string())).collect()
+    }
+
+    fn has(problems: &Found, key: &str, words: &[&str]) -> bool {
+        problems.iter().any(|(k, _, m)| k == key && words.iter().all(|w| m.contains(w)))
+    }
+
+    /// Formats every number in full, so that a report line can be matched against a value.
+    fn full(x: f64, _digits: usize) -> String {
+        format!("{x}")
+    }
+
+    /// The contact crate called directly on the inputs the Kalker example states (r₀ = 1.75 ft,
+    /// R = 0.787 ft or coned, R′ = 0.690 ft, N = W/2 = 4650 lbf, E = 4.32e9 lbf/ft², ν = 0.3).
+    fn kalker_example_contact(tread: contact::Tread) -> contact::ContactSolution {
+        let geometry = contact::WheelRailGeometry { rolling_radius: 1.75, tread, rail_head_radius: 0.690 };
+        let steel = contact::Material { youngs_modulus: 4.32e9, poisson_ratio: 0.3 };
+        contact::WheelRailContact::same_material(geometry, 0.5 * 9300.0, steel).solve().expect("solved")
+    }
+
+    /// `resolve` puts placeholders for the keys a refused computation stands in for, and only then:
+    /// a flat file that simply lacks `creep_lateral` or `contact_angle` must be refused for it.
+    #[test]
+    fn a_flat_file_lacking_a_creep_coefficient_or_the_contact_angle_is_refused_naming_it() {
+        let paper = example("wickens-wheelset-si.toml");
+        for key in ["creep_lateral", "creep_longitudinal", "contact_angle"] {
+            let problems = flat_problems(&replace_line(&paper, key, ""), "t.toml");
+            assert!(
+                problems.iter().any(|(k, kind, _)| k == key && matches!(kind, ProblemKind::MissingKey { .. })),
+                "{key}: {problems:?}"
+            );
+        }
+    }
+
+    /// A Δr table the resolution refuses stands in for `contact_angle`: the refusal is the one
+    /// problem, not also a "missing contact_angle".
+    #[test]
+    fn a_refused_delta_r_table_is_not_also_a_missing_contact_angle() {
+        let text =
+            example("worn-wheelset-dr.toml").replace("conicity_amplitude_mm = 3.0", "conicity_amplitude_mm = 30.0");
+        let problems = nested_problems(&text, &root().join("vehicles/v.toml").display().to_string());
+        assert!(has(&problems, "wheel_rail.conicity_amplitude_mm", &["supports up to"]), "{problems:?}");
+        assert!(!problems.iter().any(|(_, kind, _)| matches!(kind, ProblemKind::MissingKey { .. })), "{problems:?}");
+    }
+
+    /// NaN and infinity are named as not finite by the key's own check (not passed on to Hertz).
+    #[test]
+    fn a_modulus_or_amplitude_that_is_not_finite_is_refused_as_such() {
+        let kalker = example("wickens-wheelset-kalker.toml");
+        for value in ["nan", "inf", "-inf"] {
+            let problems =
+                flat_problems(&replace_line(&kalker, "youngs_modulus", &format!("youngs_modulus = {value}")), "k.toml");
+            assert!(
+                problems
+                    .iter()
+                    .any(|(k, kind, _)| k == "youngs_modulus" && matches!(kind, ProblemKind::NonFinite { .. })),
+                "{value}: {problems:?}"
+            );
+            let text = example("worn-wheelset-dr.toml")
+                .replace("conicity_amplitude_mm = 3.0", &format!("conicity_amplitude_mm = {value}"));
+            let problems = nested_problems(&text, &root().join("vehicles/v.toml").display().to_string());
+            assert!(
+                problems.iter().any(|(k, kind, _)| k == "wheel_rail.conicity_amplitude_mm"
+                    && matches!(kind, ProblemKind::NonFinite { .. })),
+                "{value}: {problems:?}"
+            );
+        }
+    }
+
+    /// f, f′ and what the report states are the contact crate's for the file's inputs, and the
+    /// recorded inputs are the file's: ν as written, R as written (none for a coned tread).
+    #[test]
+    fn kalker_creep_is_the_contact_crates_for_the_files_inputs() {
+        let kalker = example("wickens-wheelset-kalker.toml");
+        let spec = VehicleSpec::from_toml_str(&kalker, "k.toml").expect("valid");
+        let CreepSource::Kalker(k) = &spec.wheel_rail_sources().creep else { panic!("computed") };
+        let direct = kalker_example_contact(contact::Tread::Concave { radius: 0.787 });
+        assert_eq!((k.f, k.f_p), (direct.creep.f11, direct.creep.f22));
+        assert_eq!((k.wheel_poisson_ratio, k.rail_poisson_ratio), (0.3, 0.3));
+        assert_eq!(k.tread_radius, Some(0.787));
+        let coned = VehicleSpec::from_toml_str(&replace_line(&kalker, "tread_radius", "tread_radius = \"inf\""), "c")
+            .expect("valid");
+        let CreepSource::Kalker(c) = &coned.wheel_rail_sources().creep else { panic!("computed") };
+        let direct = kalker_example_contact(contact::Tread::Coned);
+        assert_eq!((c.f, c.f_p, c.tread_radius), (direct.creep.f11, direct.creep.f22, None));
+    }
+
+    /// `poisson_ratio = -0.0` is ν = 0 (IEEE 754: −0 + 0 = +0): no "ν = -0" reaches a report or the
+    /// JSON.
+    #[test]
+    fn a_poisson_ratio_written_as_minus_zero_is_reported_as_zero() {
+        let kalker = replace_line(&example("wickens-wheelset-kalker.toml"), "poisson_ratio", "poisson_ratio = -0.0");
+        let spec = VehicleSpec::from_toml_str(&kalker, "k.toml").expect("valid: ν = 0 is admissible");
+        let CreepSource::Kalker(k) = &spec.wheel_rail_sources().creep else { panic!("computed") };
+        assert!(k.wheel_poisson_ratio == 0.0 && k.wheel_poisson_ratio.is_sign_positive(), "{}", k.wheel_poisson_ratio);
+        let report = spec.wheel_rail_sources().markdown(full, &BTreeMap::new());
+        assert!(report.contains("ν = 0;") && !report.contains("-0"), "{report}");
+    }
+
+    /// Hertz + Kalker whose f overflows while f′ does not (f₁₁ = (G ab) C₁₁, f₂₂ = (G ab) C₂₂ with
+    /// C₁₁ ≠ C₂₂ for ν > 0) must be refused by the resolution, naming `creep`. The load is found by
+    /// the contact crate alone (a huge modulus and radii keep a/b = 1 and the ellipse finite).
+    #[test]
+    fn a_contact_whose_creep_coefficient_overflows_is_refused() {
+        let (modulus, radius) = (1e300, 1e12);
+        let solve = |w: f64| {
+            let geometry = contact::WheelRailGeometry {
+                rolling_radius: radius,
+                tread: contact::Tread::Coned,
+                rail_head_radius: radius,
+            };
+            let steel = contact::Material { youngs_modulus: modulus, poisson_ratio: 0.3 };
+            contact::WheelRailContact::same_material(geometry, 0.5 * w, steel).solve().expect("an ellipse")
+        };
+        let mut found = None;
+        for k in 0..200 {
+            let w = 1e299 * 1.05f64.powi(k);
+            let s = solve(w);
+            if s.creep.f11.is_finite() != s.creep.f22.is_finite() {
+                found = Some(w);
+                break;
+            }
+        }
+        let w = found.expect("a load where exactly one of f, f′ overflows");
+        let s = solve(w);
+        println!("W = {w:e}: f = {}, f′ = {}", s.creep.f11, s.creep.f22);
+        let paper = example("wickens-wheelset-si.toml");
+        let mut text = paper.clone();
+        for (key, line) in [
+            ("creep_longitudinal", "creep = \"kalker\"".to_owned()),
+            ("creep_lateral", format!("youngs_modulus = {modulus:e}\npoisson_ratio = 0.3")),
+            ("rolling_radius", format!("rolling_radius = {radius:e}")),
+            ("tread_radius", "tread_radius = \"inf\"".to_owned()),
+            ("rail_head_radius", format!("rail_head_radius = {radius:e}")),
+            ("axle_load", format!("axle_load = {w:e}")),
+        ] {
+            text = replace_line(&text, key, &line);
+        }
+        let problems = flat_problems(&text, "t.toml");
+        assert!(has(&problems, "creep", &["Hertz + Kalker give", "not positive finite"]), "{problems:?}");
+    }
+
+    /// A linear Δr = 2λy has the equivalent conicity λ at every amplitude (the kinematic motion is
+    /// harmonic); δ₀ = λ(1 − R′/R) by hand is then ≤ 0 for R′ ≥ R and above the linear model's 0.5
+    /// rad for λ = 5, R′/R = 0.69/0.787; each must be refused by the resolution.
+    #[test]
+    fn a_delta_r_table_needing_a_contact_angle_outside_the_linear_model_is_refused() {
+        let dir = scratch("dr-angle");
+        let paper = example("wickens-wheelset-si.toml");
+        for (lambda, tread, rail_head) in [(0.1, 0.3, 0.3), (0.1, 0.2, 0.3), (5.0, 0.787, 0.69)] {
+            let delta0: f64 = lambda * (1.0 - rail_head / tread);
+            assert!(delta0 <= 0.0 || delta0 > 0.5);
+            let mut csv = String::from("y_mm,dr_mm\n");
+            for k in -100..=100 {
+                let y = f64::from(k) * 0.1;
+                csv.push_str(&format!("{y},{}\n", 2.0 * lambda * y));
+            }
+            std::fs::write(dir.join("linear.csv"), csv).expect("write");
+            let text = replace_line(&paper, "tread_radius", &format!("tread_radius = {tread}"));
+            let text = replace_line(&text, "rail_head_radius", &format!("rail_head_radius = {rail_head}"));
+            let text =
+                replace_line(&text, "contact_angle", "delta_r_file = \"linear.csv\"\nconicity_amplitude_mm = 3.0");
+            let problems = flat_problems(&text, &dir.join("v.toml").display().to_string());
+            assert!(
+                has(&problems, "conicity_amplitude_mm", &["needs a contact angle", "0 < δ0 ≤ 0.5"]),
+                "λ {lambda}, R {tread}, R′ {rail_head}: {problems:?}"
+            );
+        }
+    }
+
+    const R: f64 = 300.0; // tread (mm)
+    const R_RAIL: f64 = 150.0; // rail head (mm)
+
+    /// Two circular arcs (R, R′, contact angle δ₀) as point profiles every `spacing` mm in `dir`.
+    fn write_arcs(dir: &Path, r: f64, r_rail: f64, delta0: f64, spacing: f64) {
+        let arcs = circular_arcs(r, r_rail, delta0, 1435.0, 1360.0, 14.0, spacing).expect("arcs");
+        std::fs::write(dir.join("wheel.csv"), to_csv(&arcs.wheel, "tread arc")).expect("write");
+        std::fs::write(dir.join("rail.csv"), to_csv(&arcs.rail, "rail head arc")).expect("write");
+    }
+
+    /// A nested wheelset in `units` (lengths in metres or feet) on the profile pair of `dir`.
+    fn profile_vehicle(units: &str, inclination: &str, mode: &str) -> String {
+        let (r0, load, creep, mass) = match units {
+            "si" => (0.46, 1.5e5, 1.0e7, 1500.0),
+            _ => (0.46 / 0.3048, 1.5e5 / 4.448_221_615_260_5, 1.0e7 / 4.448_221_615_260_5, 1500.0 / 14.593_902_937_206),
+        };
+        format!(
+            "model = \"wheelset\"\nunits = \"{units}\"\nreference_speed = 30.0\n\n[wheel_rail]\nrolling_radius = {r0}\n\
+             axle_load = {load}\ncreep_longitudinal = {creep}\ncreep_lateral = {creep}\n\
+             wheel_profile_file = \"wheel.csv\"\nrail_profile_file = \"rail.csv\"\ntrack_gauge_mm = 1435\n\
+             rail_inclination = {inclination}\nback_to_back_mm = 1360\nconicity_amplitude_mm = 0.5\n\
+             contact_mode = \"{mode}\"\n\n[wheelset]\nmass = {mass}\nyaw_inertia = 800.0\n\n[primary]\nhalf_span = 1.0\n\
+             k_longitudinal = 5.0e6\nk_lateral = 2.0e6\n"
+        )
+    }
+
+    fn profiles_of(dir: &Path, text: &str) -> raildyn::wheel_rail::ProfileGeometry {
+        let v = Vehicle::from_toml_str(text, &dir.join("v.toml").display().to_string()).expect("valid");
+        let ConicitySource::Profiles(p) = &v.wheel_rail_sources().conicity else { panic!("from the profiles") };
+        (**p).clone()
+    }
+
+    /// `rail_inclination = 0.0` is upright rails as `0` and `"0"` are; any other bare number is refused.
+    #[test]
+    fn a_rail_inclination_of_zero_written_as_a_float_is_upright_and_other_numbers_are_refused() {
+        let dir = scratch("inclination");
+        write_arcs(&dir, R, R_RAIL, 0.05, 0.1);
+        let upright = profiles_of(&dir, &profile_vehicle("si", "0", "no_roll"));
+        assert_eq!(upright.rail_inclination_rad, 0.0);
+        let float = profiles_of(&dir, &profile_vehicle("si", "0.0", "no_roll"));
+        assert_eq!(float, upright);
+        for number in ["0.025", "-1.0"] {
+            let problems =
+                nested_problems(&profile_vehicle("si", number, "no_roll"), &dir.join("v.toml").display().to_string());
+            assert!(
+                problems
+                    .iter()
+                    .any(|(k, kind, _)| k == "wheel_rail.rail_inclination"
+                        && matches!(kind, ProblemKind::WrongType { .. })),
+                "{number}: {problems:?}"
+            );
+        }
+    }
+
+    /// Profiles are in millimetres, an imperial vehicle in feet: 1 ft = 304.8 mm exactly (the
+    /// international foot). The rolling radius goes to the profiles in mm, the equivalent arcs and
+    /// l come back in ft; the same vehicle in SI gives the same geometry.
+    #[test]
+    fn an_imperial_vehicle_on_a_profile_pair_converts_feet_and_millimetres() {
+        let dir = scratch("imperial");
+        write_arcs(&dir, R, R_RAIL, 0.05, 0.1);
+        let si = profiles_of(&dir, &profile_vehicle("si", "0", "roll"));
+        let ft = profiles_of(&dir, &profile_vehicle("imperial", "0", "roll"));
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-9;
+        assert!(close(ft.rolling_radius_mm, 460.0), "{}", ft.rolling_radius_mm);
+        assert!(close(ft.contact_half_distance * 304.8, ft.half_contact_distance_mm));
+        assert!(close(ft.contact_half_distance * 304.8, si.contact_half_distance * 1000.0));
+        assert!(close(ft.tread_radius * 304.8, si.tread_radius * 1000.0));
+        assert!(close(ft.rail_head_radius * 304.8, si.rail_head_radius * 1000.0));
+        assert!(close(ft.equivalent_conicity, si.equivalent_conicity));
+    }
+
+    /// The largest move of a contact point on its rail between neighbouring samples with |q| ≤ fit,
+    /// recomputed from the profile crate's own sweep of `wheel` on `rail` (gauge 1435, back-to-back
+    /// 1360, r₀ 460 mm).
+    fn largest_move(
+        wheel: &Path,
+        rail: &Path,
+        inclination: &str,
+        mode: profile::geometry::Mode,
+        p: &raildyn::wheel_rail::ProfileGeometry,
+    ) -> f64 {
+        let wheel = profile::contact::Profile::from_file(wheel).unwrap();
+        let rail = profile::contact::Profile::from_file(rail).unwrap();
+        let track = profile::geometry::Track {
+            gauge_mm: 1435.0,
+            rail_inclination: profile::geometry::parse_inclination(inclination).unwrap(),
+            back_to_back_mm: 1360.0,
+            rolling_radius_mm: 460.0,
+            gauge_depth_mm: profile::geometry::GAUGE_DEPTH_MM,
+        };
+        let placed = profile::geometry::place(&wheel, &rail, track).unwrap();
+        let samples = profile::geometry::sweep(&placed, p.range_mm, p.step_mm, mode).unwrap();
+        let mut largest: f64 = 0.0;
+        for pair in samples.windows(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            if a.shift_mm.abs() <= p.fit_mm + 1e-6 && b.shift_mm.abs() <= p.fit_mm + 1e-6 {
+                largest = largest
+                    .max((b.right.rail_y_mm - a.right.rail_y_mm).abs())
+                    .max((b.left.rail_y_mm - a.left.rail_y_mm).abs());
+            }
+        }
+        largest
+    }
+
+    /// On two circular arcs with upright rails and the wheelset not rolled, the contact point on
+    /// each rail head lies at R′ sin δ with sin δ = sin δ₀ ± q/(R − R′) (the arcs' common normal
+    /// through both centres): it moves R′h/(R − R′) = 0.1 mm per 0.1 mm step. Rolled, and on
+    /// S1002/60E1 (a jump of the contact at q = 0.3 mm), the largest move is recomputed from the
+    /// profile crate's own sweep over the samples with |q| ≤ 1 mm, the fit's window.
+    #[test]
+    fn the_largest_contact_jump_is_the_largest_move_of_a_contact_point_within_the_fit() {
+        use profile::geometry::Mode;
+        let dir = scratch("jump");
+        write_arcs(&dir, R, R_RAIL, 0.05, 0.01);
+        let arcs = profiles_of(&dir, &profile_vehicle("si", "0", "no_roll"));
+        let expected = R_RAIL * arcs.step_mm / (R - R_RAIL);
+        let found = arcs.largest_contact_jump_mm;
+        assert!((found / expected - 1.0).abs() < 0.01, "{found} vs {expected}");
+        let rolled = profiles_of(&dir, &profile_vehicle("si", "0", "roll"));
+        let again = largest_move(&dir.join("wheel.csv"), &dir.join("rail.csv"), "0", Mode::Roll, &rolled);
+        println!("two arcs rolled: {} (recomputed {again})", rolled.largest_contact_jump_mm);
+        assert_eq!(rolled.largest_contact_jump_mm, again);
+
+        let file = root().join("vehicles/s1002-60e1-wheelset.toml");
+        let vehicle = Vehicle::from_file(&file).expect("valid");
+        let ConicitySource::Profiles(p) = &vehicle.wheel_rail_sources().conicity else { panic!("from the profiles") };
+        let again = largest_move(
+            &file.with_file_name("profiles/s1002-wheel.csv"),
+            &file.with_file_name("profiles/60e1-rail.csv"),
+            "1:40",
+            Mode::Roll,
+            p,
+        );
+        assert_eq!(p.largest_contact_jump_mm, again);
+    }
+
+    /// Two arcs touching at δ₀ = 0.55 rad: the central contact angle exceeds the linear model's
+    /// 0.5 rad, and the resolution must say so (not hand 0.55 on as `contact_angle`).
+    #[test]
+    fn a_profile_pair_whose_central_contact_angle_is_not_small_is_refused() {
+        let dir = scratch("steep");
+        write_arcs(&dir, R, 100.0, 0.55, 0.1);
+        let problems =
+            nested_problems(&profile_vehicle("si", "0", "no_roll"), &dir.join("v.toml").display().to_string());
+        assert!(
+            has(&problems, "wheel_rail.wheel_profile_file", &["central contact angle 0 < δ0 ≤ 0.5"]),
+            "{problems:?}"
+        );
+    }
+
+    /// A convex tread (radius R_w, bulging towards the rail) on the rail head arc R′, touching at
+    /// δ₀: by the two-arc relations with R = −R_w, λ = R_w δ₀/(R_w + R′) < δ₀ and ε = −l/(R_w + R′)
+    /// < 0, which no concave tread enclosing the rail head (the model's two arcs, R > R′ > 0)
+    /// reproduces. The resolution must refuse the pair, saying why.
+    #[test]
+    fn a_convex_tread_that_no_enclosing_arc_pair_reproduces_is_refused() {
+        let dir = scratch("convex");
+        let (r_w, r_rail, delta0, spacing) = (300.0, R_RAIL, 0.05_f64, 0.1);
+        // The rail head of the concave construction, and the same contact point p and gauge point.
+        write_arcs(&dir, R, r_rail, delta0, spacing);
+        let p = -r_rail * delta0.sin();
+        let y_gauge = -(r_rail * r_rail - (r_rail - 14.0_f64).powi(2)).sqrt();
+        let u_contact = 0.5 * (1435.0 - 1360.0) + p - y_gauge;
+        // The tread's centre lies on the common normal, R_w beyond the contact point.
+        let centre = -(r_rail + r_w) * delta0.sin();
+        let below = |y: f64| (r_w * r_w - (y - centre).powi(2)).sqrt();
+        let points: Vec<(f64, f64)> = (0..=600)
+            .map(|k| {
+                let u = u_contact - 30.0 + f64::from(k) * spacing;
+                (u, below(p) - below(u - u_contact + p))
+            })
+            .collect();
+        let wheel = profile::contact::Profile::from_points(&points).expect("a profile");
+        std::fs::write(dir.join("wheel.csv"), to_csv(&wheel, "convex tread arc")).expect("write");
+        let problems =
+            nested_problems(&profile_vehicle("si", "0", "no_roll"), &dir.join("v.toml").display().to_string());
+        assert!(has(&problems, "wheel_rail.wheel_profile_file", &["need ε > 0 and tan γe > δ0"]), "{problems:?}");
+    }
+
+    /// The chain rule by a second route: a critical speed V = λ^a ε^b with known elasticities a, b,
+    /// written as a function of the two-arc inputs (λ = Rδ₀/(R − R′), ε = l/(R − R′)) and
+    /// differentiated by central differences in ln δ₀ and ln R′, must give back S_λ = a and S_ε = b;
+    /// a Δr table's λ ∝ δ₀ gives S_λ = S_δ₀.
+    #[test]
+    fn the_contacts_sensitivities_are_the_chain_rule_through_the_equivalent_arcs() {
+        let file = root().join("vehicles/s1002-60e1-wheelset.toml");
+        let vehicle = Vehicle::from_file(&file).expect("valid");
+        let sources = vehicle.wheel_rail_sources();
+        let ConicitySource::Profiles(p) = &sources.conicity else { panic!("from the profiles") };
+        let (r, r_rail, delta0, l) =
+            (p.tread_radius, p.rail_head_radius, p.central_contact_angle, p.contact_half_distance);
+        let (a, b) = (0.37, -1.9);
+        let ln_v = |r_rail: f64, delta0: f64| {
+            let (lambda, eps) = (r * delta0 / (r - r_rail), l / (r - r_rail));
+            a * lambda.ln() + b * eps.ln()
+        };
+        let h: f64 = 1e-5;
+        let s_delta = (ln_v(r_rail, delta0 * h.exp()) - ln_v(r_rail, delta0 * (-h).exp())) / (2.0 * h);
+        let s_rail = (ln_v(r_rail * h.exp(), delta0) - ln_v(r_rail * (-h).exp(), delta0)) / (2.0 * h);
+        let s: BTreeMap<String, f64> = [
+            ("wheel_rail.contact_angle".to_owned(), s_delta),
+            ("wheel_rail.rail_head_radius".to_owned(), s_rail),
+            ("wheel_rail.axle_load".to_owned(), 0.2),
+        ]
+        .into_iter()
+        .collect();
+        let contact = sources.contact_sensitivities(&s);
+        assert!((contact["conicity"] - a).abs() < 1e-8, "{contact:?}");
+        assert!((contact["epsilon"] - b).abs() < 1e-8, "{contact:?}");
+
+        let dr = Vehicle::from_file(root().join("vehicles/worn-wheelset-dr.toml")).expect("valid");
+        let contact = dr.wheel_rail_sources().contact_sensitivities(&s);
+        assert!((contact["conicity"] - s_delta).abs() == 0.0 && !contact.contains_key("epsilon"), "{contact:?}");
+    }
+
+    /// `all_given`, `summary` and `markdown` against the files: a bare file gives nothing to
+    /// report; the Kalker example's line and section state the contact crate's f, f′ for its inputs.
+    #[test]
+    fn what_the_terminal_and_the_report_say_about_the_inputs() {
+        let bare = VehicleSpec::from_toml_str(&example("wickens-wheelset-si.toml"), "b.toml").expect("valid");
+        assert!(bare.wheel_rail_sources().all_given());
+        assert!(bare.wheel_rail_sources().summary(full).is_empty());
+        let section = bare.wheel_rail_sources().markdown(full, &BTreeMap::new());
+        assert!(section.starts_with("## Where the wheel–rail inputs came from\n\n"), "{section}");
+        assert!(
+            section.contains("`creep_longitudinal`, `creep_lateral` as given")
+                && section.contains("as given (λ = Rδ₀/(R − R′)")
+        );
+
+        let kalker = VehicleSpec::from_toml_str(&example("wickens-wheelset-kalker.toml"), "k.toml").expect("valid");
+        let sources: &WheelRailSources = kalker.wheel_rail_sources();
+        assert!(!sources.all_given(), "f, f′ are computed");
+        let direct = kalker_example_contact(contact::Tread::Concave { radius: 0.787 });
+        let (f, f_p) = (format!("{}", direct.creep.f11), format!("{}", direct.creep.f22));
+        let lines = sources.summary(full);
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert!(
+            lines[0].starts_with("f, f' from Hertz + Kalker") && lines[0].contains(&format!("{f}, {f_p} lbf")),
+            "{lines:?}"
+        );
+        assert!(lines[0].contains("N = 4650 lbf"), "{lines:?}");
+        let section = sources.markdown(full, &BTreeMap::new());
+        assert!(
+            section.contains(&format!("**f = f₁₁ = G ab C₁₁ = {f} lbf, f′ = f₂₂ = G ab C₂₂ = {f_p} lbf**")),
+            "{section}"
+        );
+
+        let s1002 = Vehicle::from_file(root().join("vehicles/s1002-60e1-wheelset.toml")).expect("valid");
+        assert!(!s1002.wheel_rail_sources().all_given(), "λ is computed");
+        let dr = Vehicle::from_file(root().join("vehicles/worn-wheelset-dr.toml")).expect("valid");
+        assert_eq!(dr.wheel_rail_sources().summary(full).len(), 2);
+    }
+}
