@@ -918,11 +918,12 @@ mod wheel_rail {
     fn the_largest_contact_jump_is_the_largest_move_of_a_contact_point_within_the_fit() {
         use profile::geometry::Mode;
         let dir = scratch("jump");
-        write_arcs(&dir, R, R_RAIL, 0.05, 0.01);
+        write_arcs(&dir, R, R_RAIL, 0.05, 0.1);
         let arcs = profiles_of(&dir, &profile_vehicle("si", "0", "no_roll"));
         let expected = R_RAIL * arcs.step_mm / (R - R_RAIL);
         let found = arcs.largest_contact_jump_mm;
-        assert!((found / expected - 1.0).abs() < 0.01, "{found} vs {expected}");
+        // 3e-7 measured with the arcs sampled every 0.1 mm.
+        assert!((found / expected - 1.0).abs() < 1e-4, "{found} vs {expected}");
         let rolled = profiles_of(&dir, &profile_vehicle("si", "0", "roll"));
         let again = largest_move(&dir.join("wheel.csv"), &dir.join("rail.csv"), "0", Mode::Roll, &rolled);
         println!("two arcs rolled: {} (recomputed {again})", rolled.largest_contact_jump_mm);
