@@ -588,6 +588,53 @@ fn the_bogie_vehicle_is_its_body_frames_at_plus_and_minus_a_and_wheelsets_at_plu
     assert_eq!(&ids[4..], ["BV-CREEPAGES", "BV-RAIL-FORCES", "BV-LAGRANGE", "BV-PHYSICAL-MATRIX"]);
 }
 
+/// The creepages each model records, by wheel, against the kinematics by hand (see the comment
+/// before the paper wheelset): a wheel on the axle at offset a of a body (y, ψ), contact A at +l,
+/// B at −l, has γ_A = −lψ̇/V − λ(y + aψ)/r₀ = −γ_B and γ′ = (ẏ + aψ̇)/V − ψ on both wheels. The
+/// labels say which wheel: A1, B2 … for several wheelsets on one body, `_w1` … for wheelsets that
+/// are bodies of their own.
+#[test]
+fn the_creepages_are_recorded_wheel_by_wheel_under_their_labels() {
+    let by_hand = |y: &str, psi: &str, a: &str| {
+        let gamma = format!("-l*{psi}d/V - {LAMBDA}*({y} + ({a})*{psi})/r0");
+        [
+            gamma.clone(),
+            format!("({y}d + ({a})*{psi}d)/V - {psi}"),
+            format!("-({gamma})"),
+            format!("({y}d + ({a})*{psi}d)/V - {psi}"),
+        ]
+    };
+    let check = |steps: &[raildyn::Step], id: &str, wheels: &[(&str, [String; 4])]| {
+        let step = steps.iter().find(|s| s.id == id).expect("the creepage step");
+        let mut expected = Vec::new();
+        for (label, values) in wheels {
+            let (a, b) = label.split_once('|').expect("side labels");
+            for (name, value) in
+                [format!("gamma_A{a}"), format!("gamma_p_A{a}"), format!("gamma_B{b}"), format!("gamma_p_B{b}")]
+                    .into_iter()
+                    .zip(values)
+            {
+                expected.push((name, parsed(value)));
+            }
+        }
+        assert_eq!(step.results, expected, "{id}");
+    };
+    let bogie = raildyn::bogie().expect("derives");
+    check(
+        &bogie.derivation.steps,
+        "BG-CREEPAGES",
+        &[("1|1", by_hand("q1", "q2", "b")), ("2|2", by_hand("q1", "q2", "-b"))],
+    );
+    let flexible = raildyn::flexible_bogie().expect("derives");
+    check(
+        &flexible.derivation.steps,
+        "FB-CREEPAGES",
+        &[("_w1|_w1", by_hand("y_w1", "psi_w1", "0")), ("_w2|_w2", by_hand("y_w2", "psi_w2", "0"))],
+    );
+    let wheelset = raildyn::wheelset().expect("derives");
+    check(&wheelset.derivation.steps, "WS-CREEPAGES", &[("|", by_hand("q1", "q2", "0"))]);
+}
+
 /// Kills for the survivors of `raildyn/src/wheel_rail.rs` (seventh run): the wheel–rail inputs
 /// resolved from contact mechanics and profile geometry. Each test compares with something
 /// `wheel_rail.rs` is not built from: the contact crate called directly on the file's inputs, the
