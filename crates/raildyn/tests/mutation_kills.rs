@@ -588,6 +588,49 @@ fn the_bogie_vehicle_is_its_body_frames_at_plus_and_minus_a_and_wheelsets_at_plu
     assert_eq!(&ids[4..], ["BV-CREEPAGES", "BV-RAIL-FORCES", "BV-LAGRANGE", "BV-PHYSICAL-MATRIX"]);
 }
 
+/// `P(p)` exists only for equations linear in the coordinates and free of terms without one; the
+/// pipeline must refuse anything else, naming the equation, not return a matrix of something else.
+/// A lateral spring from the ground whose stiffness is the yaw angle ψ itself makes the potential
+/// h²ψ³-like: equation 2 (ψ) is not linear. A gravitational stiffness 1/y makes the resultant
+/// −(1/y)·y = −1 on equation 1 (y), a term free of the coordinates.
+#[test]
+fn an_assembly_whose_equations_are_not_linear_or_have_free_terms_is_refused_naming_the_equation() {
+    let wheelset = |connections: Vec<Connection>| Assembly {
+        kind: "test_wheelset",
+        coordinates: Coordinates::named(&["y", "psi"]),
+        bodies: vec![body("w", 0, vec![int(0)])],
+        connections,
+        steps: steps(),
+    };
+    let spring = |k_longitudinal: RatFunc| Connection {
+        upper: Anchor::Ground,
+        lower: 0,
+        at: int(0),
+        half_span: sym("h"),
+        k_longitudinal,
+        c_longitudinal: int(0),
+        k_lateral: sym("k"),
+        c_lateral: int(0),
+    };
+    let mut derivation = Derivation::default();
+    let contact = contact_geometry(&mut derivation).expect("contact geometry");
+    derive(&wheelset(vec![spring(sym("kx"))]), &contact, &mut derivation).expect("a linear wheelset derives");
+    let refused = |assembly: &Assembly, contact: &raildyn::model::Contact| match derive(
+        assembly,
+        contact,
+        &mut Derivation::default(),
+    ) {
+        Err(raildyn::ModelError::Form(message)) => message,
+        other => panic!("accepted or another error: {:?}", other.map(|d| d.physical.rows())),
+    };
+    assert_eq!(refused(&wheelset(vec![spring(sym("psi"))]), &contact), "equation 2 is not linear in the coordinates");
+    let free = raildyn::model::Contact {
+        gravitational_stiffness: int(1).checked_div(&sym("y")).expect("1/y"),
+        ..contact.clone()
+    };
+    assert_eq!(refused(&wheelset(vec![spring(sym("kx"))]), &free), "equation 1 has terms free of the coordinates");
+}
+
 /// The creepages each model records, by wheel, against the kinematics by hand (see the comment
 /// before the paper wheelset): a wheel on the axle at offset a of a body (y, ψ), contact A at +l,
 /// B at −l, has γ_A = −lψ̇/V − λ(y + aψ)/r₀ = −γ_B and γ′ = (ẏ + aψ̇)/V − ψ on both wheels. The
