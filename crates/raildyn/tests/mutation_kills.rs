@@ -631,6 +631,22 @@ fn an_assembly_whose_equations_are_not_linear_or_have_free_terms_is_refused_nami
     assert_eq!(refused(&wheelset(vec![spring(sym("kx"))]), &free), "equation 1 has terms free of the coordinates");
 }
 
+/// The physical-matrix step records every entry of `P(p)` as `P[i,k]` (1-based), the paper wheelset's
+/// by hand (see the comment before the paper wheelset).
+#[test]
+fn the_physical_matrix_step_records_every_entry_by_name() {
+    let m = raildyn::wheelset().expect("derives");
+    let step = m.derivation.step("WS-PHYSICAL-MATRIX").expect("the step");
+    let by_hand = [
+        ("P[1,1]", "m*p^2 + (2*d2 + 2*f_p/V)*p + 2*k2 + W/(R - R_p)".to_owned()),
+        ("P[1,2]", "-2*f_p".to_owned()),
+        ("P[2,1]", format!("2*f*l*{LAMBDA}/r0")),
+        ("P[2,2]", "C*p^2 + (2*d1*d^2 + 2*f*l^2/V)*p + 2*k1*d^2".to_owned()),
+    ];
+    let expected: Vec<(String, RatFunc)> = by_hand.iter().map(|(n, v)| (n.to_string(), parsed(v))).collect();
+    assert_eq!(step.results, expected);
+}
+
 /// The creepages each model records, by wheel, against the kinematics by hand (see the comment
 /// before the paper wheelset): a wheel on the axle at offset a of a body (y, ψ), contact A at +l,
 /// B at −l, has γ_A = −lψ̇/V − λ(y + aψ)/r₀ = −γ_B and γ′ = (ẏ + aψ̇)/V − ψ on both wheels. The
