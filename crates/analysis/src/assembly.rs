@@ -41,6 +41,29 @@ const FD_STEP: f64 = 1e-4;
 /// The lowest speed of the eigenvalue scan, as a fraction of the highest.
 const LOWEST_SPEED_FRACTION: f64 = 1e-4;
 
+/// Values this many orders of magnitude from 1 (in the file's units) are named as out of range
+/// when a result leaves double precision: no vehicle has one.
+const OUT_OF_RANGE_DECADES: f64 = 100.0;
+
+/// The values of `spec` that are [`OUT_OF_RANGE_DECADES`] or more from 1, as `table.key = value`.
+fn extreme_values(spec: &AssemblySpec) -> String {
+    let extreme: Vec<String> = spec
+        .keyed_values()
+        .into_iter()
+        .filter(|(_, _, x)| x.is_finite() && *x != 0.0 && x.abs().log10().abs() >= OUT_OF_RANGE_DECADES)
+        .map(|(key, _, x)| format!("{key} = {x:e}"))
+        .collect();
+    if extreme.is_empty() {
+        "check the vehicle's values".to_owned()
+    } else {
+        format!(
+            "out of range: {} ({OUT_OF_RANGE_DECADES} or more orders of magnitude from 1 in the file's units is no \
+             vehicle's value)",
+            extreme.join(", ")
+        )
+    }
+}
+
 /// The eigenvalue critical speed of `system` on `[LOWEST_SPEED_FRACTION · upper, upper]`.
 fn eigenvalue_crossing(system: &VehicleSystem, upper: f64) -> Result<Option<numeric::Crossing>, String> {
     critical_speed_from_eigenvalues(system, upper * LOWEST_SPEED_FRACTION, upper).map_err(|e| e.to_string())
@@ -170,6 +193,16 @@ impl AssemblyAnalyzer {
         let system = self.system(vehicle)?;
         let exact = exact_stability_with(&self.symbolic, vehicle).map_err(|e| e.to_string())?;
         let exact_critical = exact.critical().cloned();
+        if let Some(c) = &exact_critical
+            && !c.speed.is_finite()
+        {
+            return Err(format!(
+                "the exact critical speed of this vehicle is beyond double precision (above {:e} in the file's \
+                 units); {}",
+                f64::MAX,
+                extreme_values(spec)
+            ));
+        }
         let reference = vehicle.reference_speed();
         let upper = options
             .speed_limit
@@ -329,7 +362,8 @@ impl AssemblyAnalyzer {
         if let Some(name) = a.non_finite() {
             return Err(format!(
                 "the {name} of this vehicle is not a finite number (its values are outside the range the analysis \
-                 can compute in floating point)"
+                 can compute in floating point); {}",
+                extreme_values(spec)
             ));
         }
         Ok(a)
