@@ -1,0 +1,82 @@
+//! Kills of cargo-mutants survivors in the critical-speed search (`critical.rs`), issue #12; see
+//! docs/mutation-testing.md, seventh run. Each test compares with something the scan is not built
+//! from: a spectrum known by hand (diagonal or block matrices), a closed form, or the module's stated
+//! convention (`g ≥ 0` counts as unstable).
+
+mod common;
+
+use numeric::{CrossingDirection, DMatrix, ScanOptions, StabilityVerdict, scan_stability};
+
+/// `A(p) = diag(p, −1)`: eigenvalues `p` and `−1` exactly (a diagonal matrix is its own Schur form),
+/// so the spectral abscissa is `g(p) = max(p, −1)`.
+fn diagonal(p: f64) -> numeric::Result<DMatrix<f64>> {
+    Ok(DMatrix::from_row_slice(2, 2, &[p, 0.0, 0.0, -1.0]))
+}
+
+/// Convention of the module: `g ≥ 0` is "not asymptotically stable". At `p = 0` the eigenvalue 0 is
+/// on the imaginary axis, so a scan starting there is unstable at its lower end, not stable.
+#[test]
+fn a_zero_abscissa_at_the_lower_end_is_unstable() {
+    let scan = scan_stability(diagonal, 0.0, 1.0, &ScanOptions::default()).unwrap();
+    assert_eq!(scan.abscissa_at_lower, 0.0, "diag(0, −1) has the eigenvalue 0 exactly");
+    assert!(!scan.stable_at_lower());
+    assert_eq!(scan.verdict(), StabilityVerdict::UnstableAtLowerEnd);
+    assert!(scan.critical().is_none());
+    assert!(scan.crossings.is_empty(), "g = p ≥ 0 on all of [0, 1]: no sign change, {:?}", scan.crossings);
+    // From p = −1 the same family loses stability at p = 0 exactly (the eigenvalue p reaches 0).
+    let scan = scan_stability(diagonal, -1.0, 1.0, &ScanOptions::default()).unwrap();
+    assert!(scan.stable_at_lower());
+    assert_eq!(scan.crossings.len(), 1);
+    assert!(scan.crossings[0].parameter.abs() < 1e-12, "{}", scan.crossings[0].parameter);
+    assert_eq!(scan.crossings[0].direction, CrossingDirection::Destabilising);
+}
+
+/// The resolution the scan reports, against the grid worked out by hand: `diag(p − 2.2, −5)` on
+/// `[1, 3]` with 4 intervals. The branch `p − 2.2` is linear and far from the other (`−5`), so its cubic and quadratic models are
+/// exact and no interval is suspicious: the samples are the grid `1, 1.5, 2, 2.5, 3`, every spacing
+/// is `(3 − 1)/4 = 0.5`, and the one crossing, at `p = 2.2`, lies in `[2, 2.5]`.
+#[test]
+fn the_resolution_of_an_unrefined_scan_is_its_grid() {
+    let family = |p: f64| Ok(DMatrix::from_row_slice(2, 2, &[p - 2.2, 0.0, 0.0, -5.0]));
+    let options = ScanOptions { initial_intervals: 4, ..ScanOptions::default() };
+    let scan = scan_stability(family, 1.0, 3.0, &options).unwrap();
+    let grid: Vec<f64> = scan.abscissa_samples.iter().map(|&(p, _)| p).collect();
+    assert_eq!(grid, [1.0, 1.5, 2.0, 2.5, 3.0]);
+    for &(p, g) in &scan.abscissa_samples {
+        assert!((g - (p - 2.2)).abs() < 1e-15, "g({p}) = {g}");
+    }
+    assert_eq!(scan.resolution.initial_spacing, 0.5);
+    assert_eq!(scan.resolution.finest_spacing, 0.5);
+    assert_eq!(scan.resolution.coarsest_spacing, 0.5);
+    assert!(scan.resolution.unresolved.is_empty());
+    assert_eq!(scan.crossings.len(), 1);
+    let crossing = &scan.crossings[0];
+    assert!((crossing.parameter - 2.2).abs() < 1e-12, "{}", crossing.parameter);
+    assert!(crossing.bracket.0 >= 2.0 && crossing.bracket.1 <= 2.5);
+    assert_eq!(crossing.frequency, 0.0);
+    assert!((scan.abscissa_at_lower + 1.2).abs() < 1e-15);
+    assert!((scan.abscissa_at_upper - 0.8).abs() < 1e-15);
+}
+
+/// The accuracy the module documents: each crossing is narrowed to `|Δp| ≤ rtol · max(|p|, 10⁻³ (b − a))`.
+/// A crossing at `p = ρ = 10⁻⁷π`, below the floor, on an interval of width `b − a = 0.01` must be found
+/// to the absolute floor `rtol · 10⁻⁵`, for several `rtol`: the final bracket contains ρ and is at most
+/// `2 rtol · 10⁻⁵` wide. The branch is `(p − ρ)³` (of `diag((p − ρ)³, −1)`, root ρ by hand): at a triple
+/// root the interpolation steps are poor and the stopping test, not a lucky exact zero, ends the search.
+#[test]
+fn a_crossing_near_zero_is_found_to_the_absolute_floor() {
+    let rho = 1e-7 * std::f64::consts::PI;
+    let family = move |p: f64| Ok(DMatrix::from_row_slice(2, 2, &[(p - rho).powi(3), 0.0, 0.0, -1.0]));
+    let (lower, upper) = (-0.0043, 0.0057);
+    for rtol in [1e-4, 1e-6, 1e-9, 1e-12] {
+        let options = ScanOptions { parameter_rtol: rtol, ..ScanOptions::default() };
+        let scan = scan_stability(family, lower, upper, &options).unwrap();
+        assert_eq!(scan.crossings.len(), 1, "rtol {rtol}");
+        let crossing = &scan.crossings[0];
+        let floor = rtol * 1e-3 * (upper - lower);
+        let (lo, hi) = crossing.bracket;
+        assert!(lo <= rho && rho <= hi, "rtol {rtol}: bracket {:?}", crossing.bracket);
+        assert!(hi - lo <= 2.0 * floor, "rtol {rtol}: bracket {:?} wider than 2 × {floor:e}", crossing.bracket);
+        assert!((crossing.parameter - rho).abs() <= floor, "rtol {rtol}: {}", crossing.parameter);
+    }
+}
