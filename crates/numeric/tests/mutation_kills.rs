@@ -80,3 +80,30 @@ fn a_crossing_near_zero_is_found_to_the_absolute_floor() {
         assert!((crossing.parameter - rho).abs() <= floor, "rtol {rtol}: {}", crossing.parameter);
     }
 }
+
+/// `stop_at_first_loss` solves "only the crossings up to the first destabilising one" even when the
+/// samples it takes past the loss hold a regain too. `[[r, 1], [−1, r]]` has eigenvalues `r ± i`; with
+/// `r(p) = 0.04 − (p − 0.75)²` it is unstable exactly on `(0.55, 0.95)` (by hand). On the grid of
+/// `[0, 10]` in 40 intervals (spacing 0.25) the loss lies in `[0.5, 0.75]` and the regain in
+/// `[0.75, 1]`, both among the samples the stop keeps (two past the loss): the full scan reports both,
+/// the stopping scan only the loss.
+#[test]
+fn stopping_at_the_first_loss_solves_no_crossing_after_it() {
+    let family = |p: f64| {
+        let r = 0.04 - (p - 0.75) * (p - 0.75);
+        Ok(DMatrix::from_row_slice(2, 2, &[r, 1.0, -1.0, r]))
+    };
+    let full = ScanOptions { initial_intervals: 40, ..ScanOptions::default() };
+    let stopping = ScanOptions { stop_at_first_loss: true, ..full.clone() };
+    let whole = scan_stability(family, 0.0, 10.0, &full).unwrap();
+    let found: Vec<(f64, CrossingDirection)> = whole.crossings.iter().map(|c| (c.parameter, c.direction)).collect();
+    assert_eq!(found.len(), 2, "{found:?}");
+    assert!((found[0].0 - 0.55).abs() < 1e-11 && found[0].1 == CrossingDirection::Destabilising, "{found:?}");
+    assert!((found[1].0 - 0.95).abs() < 1e-11 && found[1].1 == CrossingDirection::Stabilising, "{found:?}");
+    let first = scan_stability(family, 0.0, 10.0, &stopping).unwrap();
+    assert!(first.abscissa_samples.iter().any(|&(p, g)| p > 0.95 && g < 0.0), "the regain is among the samples");
+    assert_eq!(first.crossings.len(), 1, "{:?}", first.crossings);
+    assert!((first.crossings[0].parameter - 0.55).abs() < 1e-11);
+    assert_eq!(first.crossings[0].direction, CrossingDirection::Destabilising);
+    assert_eq!(first.verdict(), whole.verdict());
+}
