@@ -107,3 +107,34 @@ fn stopping_at_the_first_loss_solves_no_crossing_after_it() {
     assert_eq!(first.crossings[0].direction, CrossingDirection::Destabilising);
     assert_eq!(first.verdict(), whole.verdict());
 }
+
+/// An interval one unit in the last place wide cannot be bisected: its midpoint rounds to one of its
+/// ends (to the even one, so to the left end for half of them and to the right end for the other half).
+/// The scan must then report it unresolved, never insert a sample it already has. The grid of
+/// `[1, 1 + 6u]` (`u = 2⁻⁵²`, the spacing of the doubles at 1) in 6 intervals is `1 + ku` exactly; the
+/// 1 × 1 family takes the values −1, −0.01, −1, … there, an oscillation whose interpolating cubics
+/// overshoot zero between the samples, so that the intervals are suspicious.
+#[test]
+fn an_interval_at_the_resolution_of_the_doubles_is_reported_not_split() {
+    let u = f64::EPSILON;
+    let heights = [-1.0, -0.01, -1.0, -0.01, -1.0, -0.01, -1.0];
+    let family = move |p: f64| {
+        let k = ((p - 1.0) / u).round().clamp(0.0, 6.0) as usize;
+        Ok(DMatrix::from_element(1, 1, heights[k]))
+    };
+    let options = ScanOptions { initial_intervals: 6, ..ScanOptions::default() };
+    let scan = scan_stability(family, 1.0, 1.0 + 6.0 * u, &options).unwrap();
+    let grid: Vec<f64> = scan.abscissa_samples.iter().map(|&(p, _)| p).collect();
+    let expected: Vec<f64> = (0..=6).map(|k| 1.0 + k as f64 * u).collect();
+    assert_eq!(grid, expected, "only the grid, each point once");
+    assert_eq!(scan.resolution.finest_spacing, u);
+    assert_eq!(scan.resolution.coarsest_spacing, u);
+    let unresolved = &scan.resolution.unresolved;
+    assert!(!unresolved.is_empty(), "the oscillation is suspicious");
+    assert!(unresolved.iter().all(|&(lo, hi)| hi - lo == u), "{unresolved:?}");
+    // Suspicious intervals whose midpoint rounds left (`[1 + ku, 1 + (k + 1)u]`, k even) and right (k odd).
+    let k = |lo: f64| ((lo - 1.0) / u).round() as usize;
+    assert!(unresolved.iter().any(|&(lo, _)| k(lo) % 2 == 0), "{unresolved:?}");
+    assert!(unresolved.iter().any(|&(lo, _)| k(lo) % 2 == 1), "{unresolved:?}");
+    assert!(scan.crossings.is_empty());
+}
