@@ -138,3 +138,26 @@ fn an_interval_at_the_resolution_of_the_doubles_is_reported_not_split() {
     assert!(unresolved.iter().any(|&(lo, _)| k(lo) % 2 == 1), "{unresolved:?}");
     assert!(scan.crossings.is_empty());
 }
+
+/// The depth cap: no initial interval is bisected more than `max_refinement_depth` times, so the finest
+/// spacing is `(b − a)/(N · 2^depth)` at the least (the documented bound). A branch that oscillates
+/// faster than any grid here resolves, `r(p) = −0.5 + 0.49 sin(2π · 1000√2 · p)` (of `[[r, 1], [−1, r]]`,
+/// eigenvalues `r ± i`, stable throughout), keeps intervals suspicious at every depth, so the finest
+/// spacing is exactly the bound and intervals are left unresolved.
+#[test]
+fn refinement_stops_at_the_depth_cap() {
+    let omega = 2.0 * std::f64::consts::PI * 1000.0 * std::f64::consts::SQRT_2;
+    let family = move |p: f64| {
+        let r = -0.5 + 0.49 * (omega * p).sin();
+        Ok(DMatrix::from_row_slice(2, 2, &[r, 1.0, -1.0, r]))
+    };
+    for depth in 0..=3 {
+        let options = ScanOptions { max_refinement_depth: depth, ..ScanOptions::default() };
+        let scan = scan_stability(family, 0.0, 1.0, &options).unwrap();
+        let bound = 0.1 / f64::from(1u32 << depth);
+        let finest = scan.resolution.finest_spacing;
+        assert!((finest - bound).abs() < 1e-12 * bound, "depth {depth}: finest {finest}, bound {bound}");
+        assert!(!scan.resolution.unresolved.is_empty(), "depth {depth}");
+        assert!(scan.crossings.is_empty(), "stable throughout: r ≤ −0.01");
+    }
+}
