@@ -161,3 +161,22 @@ fn refinement_stops_at_the_depth_cap() {
         assert!(scan.crossings.is_empty(), "stable throughout: r ≤ −0.01");
     }
 }
+
+/// Each interval is judged by the cubic through the four samples nearest to it. On a smooth branch
+/// those local models are accurate far beyond the stability margin, so no interval may be refined:
+/// `diag(−4.2 + 0.25 p⁴, −5)` on `[0, 2]` in 20 intervals (h = 0.1) has `r ≤ −0.2`, and the error of a
+/// cubic through four nodes within `1.5h` of the interval is at most `(1.5h)(0.5h)² (1.5h) · r''''/4!`
+/// = `1.4 · 10⁻⁵`, that of the quadratic `(1.5h)(0.5h)² · r'''/3!` < `10⁻³` (hand bounds, `r'''' = 6`,
+/// `r''' ≤ 12`). The samples must be the grid. (A model built from far-away samples would extrapolate
+/// over the whole interval and see a sign change that is not there.)
+#[test]
+fn a_smooth_stable_branch_far_from_zero_needs_no_refinement() {
+    let family = |p: f64| Ok(DMatrix::from_row_slice(2, 2, &[-4.2 + 0.25 * p.powi(4), 0.0, 0.0, -5.0]));
+    let options = ScanOptions { initial_intervals: 20, ..ScanOptions::default() };
+    let scan = scan_stability(family, 0.0, 2.0, &options).unwrap();
+    assert_eq!(scan.abscissa_samples.len(), 21, "{:?}", scan.abscissa_samples);
+    assert!((scan.resolution.finest_spacing - 0.1).abs() < 1e-12, "{:?}", scan.resolution);
+    assert!(scan.resolution.unresolved.is_empty());
+    assert_eq!(scan.verdict(), StabilityVerdict::StableOnInterval);
+    assert_eq!(scan.evaluations, 21);
+}
