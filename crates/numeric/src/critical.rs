@@ -1216,4 +1216,58 @@ mod mutation_kills {
             assert_eq!(ambiguous_pairs(&l, &l, &m), [], "scale {s}");
         }
     }
+
+    /// A scanner over hand-made samples: sample `k` at `p = k` holds `values`(k), in branch order.
+    fn scanner_with(
+        family: fn(f64) -> Result<DMatrix<f64>>,
+        values: impl Fn(usize) -> Vec<Complex64>,
+        samples: usize,
+    ) -> Scanner<fn(f64) -> Result<DMatrix<f64>>> {
+        let samples = (0..samples)
+            .map(|k| {
+                let values = values(k);
+                let abscissa = spectral_abscissa(&values);
+                Sample { p: k as f64, values, abscissa, depth: 0, unresolved: false, ambiguous_from_left: Vec::new() }
+            })
+            .collect();
+        Scanner { evaluator: Evaluator::new(family), matcher: BranchMatcher::default(), predicted: Vec::new(), samples }
+    }
+
+    /// `branch_heights` with a swap reads "branches x and y exchange labels from sample i + 1 on":
+    /// with sample k's branch b at real part 10k + b, the heights of the stencil 0..4 around interval
+    /// i = 1 are written out by hand for every branch, with and without the swap (0, 2).
+    #[test]
+    fn the_swapped_reading_exchanges_two_branches_from_the_right_end_on() {
+        let zero: fn(f64) -> Result<DMatrix<f64>> = |_| Ok(DMatrix::zeros(3, 3));
+        let scanner =
+            scanner_with(zero, |k| (0..3).map(|b| Complex64::new((10 * k + b) as f64, 1.0)).collect(), 4);
+        let heights = |b, swap| scanner.branch_heights(1, 0, b, swap);
+        assert_eq!(heights(0, None), [0.0, 10.0, 20.0, 30.0]);
+        assert_eq!(heights(1, None), [1.0, 11.0, 21.0, 31.0]);
+        assert_eq!(heights(2, None), [2.0, 12.0, 22.0, 32.0]);
+        assert_eq!(heights(0, Some((0, 2))), [0.0, 10.0, 22.0, 32.0]);
+        assert_eq!(heights(1, Some((0, 2))), [1.0, 11.0, 21.0, 31.0]);
+        assert_eq!(heights(2, Some((0, 2))), [2.0, 12.0, 20.0, 30.0]);
+    }
+
+    /// After a midpoint is inserted, the sample to its right is matched again from it and, if that
+    /// changes its labels, every later sample is relabelled the same way. The family `diag(−1, −2)`
+    /// has two constant branches; the samples at p = 3 and 4 were (as a coarse matching can) labelled
+    /// the other way round. Inserting p = 2.5 must put every sample in the one labelling `[−1, −2]`
+    /// (by hand: the branches are constant).
+    #[test]
+    fn a_midpoint_that_corrects_a_labelling_relabels_every_later_sample() {
+        let constant: fn(f64) -> Result<DMatrix<f64>> = |_| Ok(DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]));
+        let c = |x: f64| Complex64::new(x, 0.0);
+        let mut scanner =
+            scanner_with(constant, |k| if k < 3 { vec![c(-1.0), c(-2.0)] } else { vec![c(-2.0), c(-1.0)] }, 5);
+        scanner.insert_midpoint(2, 2.5).unwrap();
+        let ps: Vec<f64> = scanner.samples.iter().map(|s| s.p).collect();
+        assert_eq!(ps, [0.0, 1.0, 2.0, 2.5, 3.0, 4.0]);
+        for sample in &scanner.samples {
+            assert_eq!(sample.values, [c(-1.0), c(-2.0)], "at p = {}", sample.p);
+        }
+        assert_eq!(scanner.samples[2].depth, 1, "the split interval is one level deeper");
+        assert_eq!(scanner.samples[3].depth, 1);
+    }
 }
