@@ -1217,12 +1217,11 @@ mod mutation_kills {
         }
     }
 
+    /// A family given as a plain function.
+    type Family = fn(f64) -> Result<DMatrix<f64>>;
+
     /// A scanner over hand-made samples: sample `k` at `p = k` holds `values`(k), in branch order.
-    fn scanner_with(
-        family: fn(f64) -> Result<DMatrix<f64>>,
-        values: impl Fn(usize) -> Vec<Complex64>,
-        samples: usize,
-    ) -> Scanner<fn(f64) -> Result<DMatrix<f64>>> {
+    fn scanner_with(family: Family, values: impl Fn(usize) -> Vec<Complex64>, samples: usize) -> Scanner<Family> {
         let samples = (0..samples)
             .map(|k| {
                 let values = values(k);
@@ -1238,9 +1237,8 @@ mod mutation_kills {
     /// i = 1 are written out by hand for every branch, with and without the swap (0, 2).
     #[test]
     fn the_swapped_reading_exchanges_two_branches_from_the_right_end_on() {
-        let zero: fn(f64) -> Result<DMatrix<f64>> = |_| Ok(DMatrix::zeros(3, 3));
-        let scanner =
-            scanner_with(zero, |k| (0..3).map(|b| Complex64::new((10 * k + b) as f64, 1.0)).collect(), 4);
+        let zero: Family = |_| Ok(DMatrix::zeros(3, 3));
+        let scanner = scanner_with(zero, |k| (0..3).map(|b| Complex64::new((10 * k + b) as f64, 1.0)).collect(), 4);
         let heights = |b, swap| scanner.branch_heights(1, 0, b, swap);
         assert_eq!(heights(0, None), [0.0, 10.0, 20.0, 30.0]);
         assert_eq!(heights(1, None), [1.0, 11.0, 21.0, 31.0]);
@@ -1257,7 +1255,7 @@ mod mutation_kills {
     /// (by hand: the branches are constant).
     #[test]
     fn a_midpoint_that_corrects_a_labelling_relabels_every_later_sample() {
-        let constant: fn(f64) -> Result<DMatrix<f64>> = |_| Ok(DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]));
+        let constant: Family = |_| Ok(DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]));
         let c = |x: f64| Complex64::new(x, 0.0);
         let mut scanner =
             scanner_with(constant, |k| if k < 3 { vec![c(-1.0), c(-2.0)] } else { vec![c(-2.0), c(-1.0)] }, 5);
