@@ -1268,4 +1268,26 @@ mod mutation_kills {
         assert_eq!(scanner.samples[2].depth, 1, "the split interval is one level deeper");
         assert_eq!(scanner.samples[3].depth, 1);
     }
+
+    /// The sample after a midpoint is matched again *from the midpoint*, whose secant prediction is
+    /// the better one. Branch A is −1 up to p = 2 and then falls with slope −2 (−2 at 2.5, −3 at 3, −5
+    /// at 4), branch B stays at −2.5. Predicted from p = 1 and 2 (flat), A at 3 is −1, so the coarse
+    /// matching gave A the value −2.5 there (cost 2.25 + 0.25 against 4 + 0, squared distances), and
+    /// the samples at 3 and 4 carry that labelling. Predicted from 2 and 2.5, A at 3 is −3 exactly:
+    /// inserting 2.5 must give every sample the labelling `[A, B]` worked out here by hand.
+    #[test]
+    fn the_sample_after_a_midpoint_is_matched_from_the_midpoint() {
+        let kinked: Family = |p| {
+            let a = if p <= 2.0 { -1.0 } else { -1.0 - 2.0 * (p - 2.0) };
+            Ok(DMatrix::from_row_slice(2, 2, &[a, 0.0, 0.0, -2.5]))
+        };
+        let c = |x: f64| Complex64::new(x, 0.0);
+        let stored = [[-1.0, -2.5], [-1.0, -2.5], [-1.0, -2.5], [-2.5, -3.0], [-2.5, -5.0]];
+        let mut scanner = scanner_with(kinked, |k| stored[k].map(c).to_vec(), 5);
+        scanner.insert_midpoint(2, 2.5).unwrap();
+        let expected = [[-1.0, -2.5], [-1.0, -2.5], [-1.0, -2.5], [-2.0, -2.5], [-3.0, -2.5], [-5.0, -2.5]];
+        for (sample, want) in scanner.samples.iter().zip(expected) {
+            assert_eq!(sample.values, want.map(c), "at p = {}", sample.p);
+        }
+    }
 }
