@@ -20,7 +20,7 @@ pub fn eigenvalue_order(a: &Complex64, b: &Complex64) -> Ordering {
 
 /// All eigenvalues of a square real matrix, sorted by [`eigenvalue_order`].
 ///
-/// Matrices up to 8 × 8 use the crate's stack-allocated balanced
+/// Matrices up to 32 × 32 use the crate's stack-allocated balanced
 /// Hessenberg/Francis QR; larger ones (and the rare small case where that
 /// iteration fails) use nalgebra's real Schur decomposition.
 ///
@@ -36,7 +36,8 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
 }
 
 /// Eigenvalues of a statically sized matrix without heap allocation (for
-/// `N ≤ 8`), sorted by [`eigenvalue_order`].
+/// `N ≤ 32`; larger ones, and a matrix on which the iteration fails, go
+/// through nalgebra's Schur decomposition), sorted by [`eigenvalue_order`].
 ///
 /// # Errors
 /// As [`eigenvalues`].
