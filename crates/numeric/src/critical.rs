@@ -102,7 +102,10 @@ pub struct Crossing {
     /// Parameter value `p*` with `max Re λ(A(p*)) ≈ 0`.
     pub parameter: f64,
     /// Final root-finder bracket `[lo, hi]` containing the sign change;
-    /// its width is the accuracy achieved.
+    /// its width is the accuracy achieved, except where the root finder lands
+    /// on a point with `max Re λ` exactly 0: that point is then the parameter,
+    /// exact, and the bracket the last one held, which may be as wide as a
+    /// sample interval.
     pub bracket: (f64, f64),
     /// The eigenvalue with largest real part at `p*` (for a complex pair,
     /// the member with `Im λ ≥ 0`).
