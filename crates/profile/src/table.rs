@@ -33,7 +33,10 @@ pub fn read_bounded(path: &Path, max_bytes: u64) -> std::io::Result<Option<Strin
     if bytes.len() as u64 > max_bytes {
         return Ok(None);
     }
-    String::from_utf8(bytes).map(Some).map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))
+    String::from_utf8(bytes).map(Some).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        std::io::Error::new(std::io::ErrorKind::InvalidData, format!("not UTF-8 text (invalid UTF-8 at byte {at})"))
+    })
 }
 
 /// A problem with an input file or text: where it is and what is wrong.
