@@ -35,12 +35,10 @@ fn write_arcs(dir: &Path) -> (PathBuf, PathBuf) {
     (w, r)
 }
 
-#[test]
-fn two_arcs_give_the_papers_closed_forms() {
-    let dir = scratch("arcs");
-    let (wheel, rail) = write_arcs(&dir);
-    let (out, json) = (dir.join("report"), dir.join("cg.json"));
-    let run = xtask(&[
+/// `contact-geometry` of the two profiles on standard-gauge track: gauge 1435 mm, upright rails,
+/// back-to-back 1360 mm, r₀ = 460 mm.
+fn on_standard_track<'a>(wheel: &'a Path, rail: &'a Path) -> Vec<&'a str> {
+    vec![
         "contact-geometry",
         wheel.to_str().unwrap(),
         rail.to_str().unwrap(),
@@ -52,13 +50,17 @@ fn two_arcs_give_the_papers_closed_forms() {
         "1360",
         "--rolling-radius",
         "460",
-        "--range",
-        "5",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-        json.to_str().unwrap(),
-    ]);
+    ]
+}
+
+#[test]
+fn two_arcs_give_the_papers_closed_forms() {
+    let dir = scratch("arcs");
+    let (wheel, rail) = write_arcs(&dir);
+    let (out, json) = (dir.join("report"), dir.join("cg.json"));
+    let mut args = on_standard_track(&wheel, &rail);
+    args.extend(["--range", "5", "--out", out.to_str().unwrap(), "--json", json.to_str().unwrap()]);
+    let run = xtask(&args);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("JSON");
     let rigid = &j["modes"][0];
@@ -128,27 +130,14 @@ fn bad_track_values_are_refused() {
 fn a_fit_too_narrow_to_resolve_is_refused() {
     let dir = scratch("narrow-fit");
     let (wheel, rail) = write_arcs(&dir);
+    let out = dir.join("r");
     for fit in ["1e-300", "1e-15", "0.0009"] {
-        let run = xtask(&[
-            "contact-geometry",
-            wheel.to_str().unwrap(),
-            rail.to_str().unwrap(),
-            "--gauge",
-            "1435",
-            "--inclination",
-            "0",
-            "--back-to-back",
-            "1360",
-            "--rolling-radius",
-            "460",
-            "--fit",
-            fit,
-            "--out",
-            dir.join("r").to_str().unwrap(),
-        ]);
+        let mut args = on_standard_track(&wheel, &rail);
+        args.extend(["--fit", fit, "--out", out.to_str().unwrap()]);
+        let run = xtask(&args);
         let err = String::from_utf8_lossy(&run.stderr);
         assert_eq!(run.status.code(), Some(1), "--fit {fit}: {err}");
         assert!(err.contains("--fit") && err.contains("below 0.001 mm") && !err.contains("NaN"), "--fit {fit}: {err}");
-        assert!(!dir.join("r").exists(), "--fit {fit}: something was written");
+        assert!(!out.exists(), "--fit {fit}: something was written");
     }
 }

@@ -1051,13 +1051,7 @@ mod tests {
     /// is negative; and it is not vacuous (it decides most of the far-negative cases).
     #[test]
     fn the_negative_upper_model_bound_holds() {
-        let mut state: u64 = 0x2545_F491_4F6C_DD1D;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::seeded_uniform(0x2545_F491_4F6C_DD1D);
         let stencils = [
             ([-1.0, 0.0, 1.0, 2.0], 0.0, 1.0),
             ([0.0, 1.0, 2.0, 3.0], 0.0, 1.0),

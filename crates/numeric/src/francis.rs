@@ -445,14 +445,11 @@ mod tests {
     use super::*;
     use nalgebra::{DMatrix, Schur};
 
-    /// xorshift64, uniform in `[lo, hi)`.
-    struct Rng(u64);
-    impl Rng {
+    /// Seeded samples ([`crate::seeded_uniform`]), uniform in `[lo, hi)`.
+    struct Rng<F: FnMut() -> f64>(F);
+    impl<F: FnMut() -> f64> Rng<F> {
         fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+            lo + (hi - lo) * (self.0)()
         }
         fn matrix(&mut self, n: usize) -> DMatrix<f64> {
             DMatrix::from_fn(n, n, |_, _| self.range(-1.0, 1.0))
@@ -485,7 +482,7 @@ mod tests {
     /// block upper triangular, and half of the entries zero. Tolerances are scaled by `‖A‖₁`.
     #[test]
     fn agrees_with_nalgebra_on_dense_clustered_defective_and_sparse_matrices() {
-        let mut rng = Rng(0x5eed_f2a1);
+        let mut rng = Rng(crate::seeded_uniform(0x5eed_f2a1));
         for n in 2..=MAX_ORDER {
             for case in 0..6 {
                 let (a, relative_tolerance) = match case {

@@ -123,3 +123,16 @@ pub use vector_field::VectorField;
 pub use nalgebra::{DMatrix, DVector};
 /// Re-exported so callers need not depend on the exact versions.
 pub use num_complex::Complex64;
+
+/// Seeded uniform samples in `[0, 1)` for the unit tests (xorshift64, 53-bit mantissas): the same
+/// sequence on every run and platform.
+#[cfg(test)]
+pub(crate) fn seeded_uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

@@ -283,13 +283,7 @@ mod tests {
 
     #[test]
     fn hungarian_matches_brute_force() {
-        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::seeded_uniform(0x9E37_79B9_7F4A_7C15);
         let mut hungarian = Hungarian::default();
         for n in 1..=6 {
             for _ in 0..50 {
@@ -311,13 +305,7 @@ mod tests {
     /// result is a permutation.
     #[test]
     fn warm_and_cold_starts_agree() {
-        let mut state: u64 = 0x2545_F491_4F6C_DD1D;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::seeded_uniform(0x2545_F491_4F6C_DD1D);
         let mut hungarian = Hungarian::default();
         let total = |cost: &[f64], assignment: &[usize], n: usize| -> f64 {
             assignment.iter().enumerate().map(|(r, &c)| cost[r * n + c]).sum()
