@@ -57,7 +57,12 @@ fn file_keys(g: &raildyn::Group) -> String {
 /// Inputs at least this many orders of magnitude from 1 (in the file's units) are named as out of
 /// range when a sensitivity overflows: no vehicle has such a value, and the products of two of them
 /// that the derivatives of the Hurwitz condition form leave double precision (|x| < 1.8e308).
-const OUT_OF_RANGE_DECADES: f64 = 100.0;
+pub(crate) const OUT_OF_RANGE_DECADES: f64 = 100.0;
+
+/// Whether `x` is a finite nonzero value [`OUT_OF_RANGE_DECADES`] or more from 1.
+pub(crate) fn out_of_range(x: f64) -> bool {
+    x.is_finite() && x != 0.0 && x.abs().log10().abs() >= OUT_OF_RANGE_DECADES
+}
 const OUT_OF_RANGE: &str = "out of range:";
 
 /// The message for a sensitivity that is not finite: the inputs that are out of range, with their
@@ -67,7 +72,7 @@ fn sensitivity_overflow(spec: &VehicleSpec, b: &Bindings, key: &VehicleKey) -> S
         .iter()
         .filter(|(p, _)| *p != "V0" && b.contains_key(*p))
         .filter_map(|(_, k)| spec.value(*k).map(|x| (k, x)))
-        .filter(|(_, x)| x.is_finite() && *x != 0.0 && x.abs().log10().abs() >= OUT_OF_RANGE_DECADES)
+        .filter(|(_, x)| out_of_range(*x))
         .map(|(k, x)| format!("{} = {x:e}", k.name()))
         .collect();
     let cause = format!("the sensitivity of the critical speed to {} overflows double precision", key.name());

@@ -18,6 +18,7 @@
 //! checked by central differences of the critical speed (each perturbed vehicle's crossing found by
 //! secant iteration on the spectral abscissa near `V_c`).
 
+use crate::analyzer::{OUT_OF_RANGE_DECADES, out_of_range};
 use crate::modes::{self, ModalResults, modal_results};
 use crate::results::{Analysis, CRITICAL_SPEED_AGREEMENT, Options, agree};
 use algebra::{Matrix, RatFunc, Var};
@@ -41,16 +42,13 @@ const FD_STEP: f64 = 1e-4;
 /// The lowest speed of the eigenvalue scan, as a fraction of the highest.
 const LOWEST_SPEED_FRACTION: f64 = 1e-4;
 
-/// Values this many orders of magnitude from 1 (in the file's units) are named as out of range
-/// when a result leaves double precision: no vehicle has one.
-const OUT_OF_RANGE_DECADES: f64 = 100.0;
-
-/// The values of `spec` that are [`OUT_OF_RANGE_DECADES`] or more from 1, as `table.key = value`.
+/// The values of `spec` that are [`OUT_OF_RANGE_DECADES`] or more from 1 (named when a result
+/// leaves double precision: no vehicle has one), as `table.key = value`.
 fn extreme_values(spec: &AssemblySpec) -> String {
     let extreme: Vec<String> = spec
         .keyed_values()
         .into_iter()
-        .filter(|(_, _, x)| x.is_finite() && *x != 0.0 && x.abs().log10().abs() >= OUT_OF_RANGE_DECADES)
+        .filter(|(_, _, x)| out_of_range(*x))
         .map(|(key, _, x)| format!("{key} = {x:e}"))
         .collect();
     if extreme.is_empty() {
